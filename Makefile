@@ -1,0 +1,35 @@
+# Two commands on a fresh machine, as root:  make run   and   make test
+# Every target first installs what is missing (Debian packages only), then builds.
+JOBS ?= $(shell nproc)
+BUILD := build/release
+SHEARBOX := $(BUILD)/shearbox
+
+.PHONY: all setup build run test test-sanitize bench clean
+
+all: build
+
+setup:
+	@bash scripts/setup.sh
+
+build: setup
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+# The paper's experiment (configs/paper.toml) into results/paper/, then its report.
+run: build
+	@bash scripts/run-paper.sh $(SHEARBOX)
+
+test: build
+	@ctest --preset release -j $(JOBS)
+
+# The suite under AddressSanitizer and UndefinedBehaviorSanitizer (.ci/run runs it too).
+test-sanitize: setup
+	@cmake --preset sanitize >/dev/null
+	@cmake --build --preset sanitize -j $(JOBS)
+	@ctest --preset sanitize -j $(JOBS) -L sanitize
+
+bench: build
+	@bash bench/run-all.sh $(BUILD)
+
+clean:
+	rm -rf build

@@ -1,0 +1,59 @@
+#pragma once
+// Grains as structure-of-arrays. Hot solver state (velocity) is packed per grain because every
+// contact update reads and writes the three components of both of its grains together.
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+namespace shearbox {
+
+struct Velocity {
+  double vx = 0.0;  // m/s
+  double vy = 0.0;  // m/s
+  double w = 0.0;   // spin, rad/s, counter-clockwise positive
+};
+
+struct Position {
+  double x = 0.0;  // m
+  double y = 0.0;  // m
+};
+
+// 2-D convention of DESIGN.md section 1: a disk is a cylinder 1 m deep.
+inline double disk_mass(double density, double radius) {
+  return density * std::numbers::pi * radius * radius;  // kg (per metre of depth)
+}
+inline double disk_inertia(double mass, double radius) { return 0.5 * mass * radius * radius; }
+
+struct Grains {
+  std::vector<Position> pos;        // centre
+  std::vector<Velocity> vel;        // translation and spin
+  std::vector<double> angle;        // rad, integrated spin (for output only)
+  std::vector<double> radius;       // m
+  std::vector<double> inv_mass;     // 1/kg
+  std::vector<double> inv_inertia;  // 1/(kg m^2)
+  std::vector<std::uint32_t> material;
+  std::vector<std::uint32_t> id;    // stable identity: index in the scene as given
+  std::vector<std::int32_t> tag;    // free label kept with the grain (e.g. initial layer)
+
+  std::size_t size() const { return pos.size(); }
+  double mass(std::size_t i) const { return 1.0 / inv_mass[i]; }
+  double inertia(std::size_t i) const { return 1.0 / inv_inertia[i]; }
+
+  void add(Position p, Velocity v, double r, double density, std::uint32_t mat, std::int32_t label = 0) {
+    const double m = disk_mass(density, r);
+    pos.push_back(p);
+    vel.push_back(v);
+    angle.push_back(0.0);
+    radius.push_back(r);
+    inv_mass.push_back(1.0 / m);
+    inv_inertia.push_back(1.0 / disk_inertia(m, r));
+    material.push_back(mat);
+    id.push_back(static_cast<std::uint32_t>(id.size()));
+    tag.push_back(label);
+  }
+
+  // Reorders every array by `order` (new index k takes old index order[k]).
+  void permute(const std::vector<std::uint32_t>& order);
+};
+
+}  // namespace shearbox

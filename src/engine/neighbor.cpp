@@ -1,0 +1,250 @@
+#include "engine/neighbor.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "engine/geometry.hpp"
+#include "engine/parallel.hpp"
+
+namespace shearbox {
+namespace {
+
+struct Grid {
+  double x0 = 0.0, y0 = 0.0, cell = 1.0;
+  std::size_t nx = 1, ny = 1;
+  std::vector<std::uint32_t> start;  // CSR over cells
+  std::vector<std::uint32_t> items;  // grain indices, cell by cell, ascending within a cell
+  std::vector<std::uint32_t> cell_of;
+
+  std::size_t index(double x, double y) const {
+    const auto cx = static_cast<std::size_t>(std::clamp((x - x0) / cell, 0.0, double(nx - 1)));
+    const auto cy = static_cast<std::size_t>(std::clamp((y - y0) / cell, 0.0, double(ny - 1)));
+    return cy * nx + cx;
+  }
+};
+
+Grid build_grid(const Grains& g, double cell) {
+  Grid grid;
+  const std::size_t n = g.size();
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  if (n > 0) {
+    xmin = xmax = g.pos[0].x;
+    ymin = ymax = g.pos[0].y;
+  }
+  for (const Position& p : g.pos) {
+    xmin = std::min(xmin, p.x);
+    xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y);
+    ymax = std::max(ymax, p.y);
+  }
+  // Keep the grid no larger than a few cells per grain, whatever the spread of the grains.
+  const double max_cells = 4.0 * double(n) + 64.0;
+  while (((xmax - xmin) / cell + 1.0) * ((ymax - ymin) / cell + 1.0) > max_cells) cell *= 2.0;
+  grid.x0 = xmin;
+  grid.y0 = ymin;
+  grid.cell = cell;
+  grid.nx = static_cast<std::size_t>((xmax - xmin) / cell) + 1;
+  grid.ny = static_cast<std::size_t>((ymax - ymin) / cell) + 1;
+  grid.start.assign(grid.nx * grid.ny + 1, 0);
+  grid.cell_of.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    grid.cell_of[i] = static_cast<std::uint32_t>(grid.index(g.pos[i].x, g.pos[i].y));
+    ++grid.start[grid.cell_of[i] + 1];
+  }
+  std::partial_sum(grid.start.begin(), grid.start.end(), grid.start.begin());
+  grid.items.resize(n);
+  std::vector<std::uint32_t> fill(grid.start.begin(), grid.start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) grid.items[fill[grid.cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  return grid;
+}
+
+// History of one candidate, keyed by (first, second), to carry over to the new list.
+struct History {
+  std::uint64_t key;
+  double xi, dash_n, dash_t;
+};
+
+std::vector<History> collect_history(const ContactSet& set, const std::vector<std::uint32_t>* new_index,
+                                     bool second_is_grain) {
+  std::vector<History> h;
+  h.reserve(set.size());
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    const ContactRow& r = set.row[k];
+    if (!r.active && set.xi[k] == 0.0) continue;
+    std::uint32_t a = set.first[k], b = set.second[k];
+    if (new_index) {
+      a = (*new_index)[a];
+      if (second_is_grain) b = (*new_index)[b];
+    }
+    if (second_is_grain && a > b) std::swap(a, b);
+    h.push_back({(std::uint64_t(a) << 32) | b, set.xi[k], r.dash_n, r.dash_t});
+  }
+  if (new_index) std::sort(h.begin(), h.end(), [](const History& p, const History& q) { return p.key < q.key; });
+  return h;
+}
+
+void apply_history(ContactSet& set, const std::vector<History>& h) {
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    const std::uint64_t key = (std::uint64_t(set.first[k]) << 32) | set.second[k];
+    while (m < h.size() && h[m].key < key) ++m;
+    if (m < h.size() && h[m].key == key) {
+      set.xi[k] = h[m].xi;
+      set.row[k].dash_n = h[m].dash_n;
+      set.row[k].dash_t = h[m].dash_t;
+      set.row[k].active = 1;  // it was a contact; the next geometry pass decides anew
+    }
+  }
+}
+
+void fill_set(ContactSet& set, const std::vector<std::vector<std::uint32_t>>& partners,
+              const std::vector<std::uint32_t>& counts) {
+  std::vector<std::uint32_t> offset(counts.size() + 1, 0);
+  std::partial_sum(counts.begin(), counts.end(), offset.begin() + 1);
+  set.resize(offset.back());
+  std::fill(set.xi.begin(), set.xi.end(), 0.0);
+  std::fill(set.row.begin(), set.row.end(), ContactRow{});
+  std::fill(set.fn.begin(), set.fn.end(), 0.0);
+  std::fill(set.ft.begin(), set.ft.end(), 0.0);
+  parallel_for(counts.size(), [&](std::size_t i) {
+    std::uint32_t k = offset[i];
+    for (std::uint32_t j : partners[i]) {
+      set.first[k] = static_cast<std::uint32_t>(i);
+      set.second[k] = j;
+      ++k;
+    }
+  });
+}
+
+}  // namespace
+
+bool NeighborList::stale(const Grains& grains, const Walls& walls) const {
+  if (grain_ref_.size() != grains.size() || wall_ref_.size() != walls.size()) return true;
+  double max_grain2 = 0.0;
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    const double dx = grains.pos[i].x - grain_ref_[i].x, dy = grains.pos[i].y - grain_ref_[i].y;
+    max_grain2 = std::max(max_grain2, dx * dx + dy * dy);
+  }
+  double max_wall = 0.0;
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    max_wall = std::max(max_wall, length(walls[w].displacement - wall_ref_[w]));
+  const double grain_move = std::sqrt(max_grain2);
+  // Two grains closing on each other, or a grain and a wall, must not cover the skin.
+  return std::max(2.0 * grain_move, grain_move + max_wall) >= settings_.skin;
+}
+
+bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs,
+                           ContactSet& wall_contacts, Colouring& colouring) {
+  const std::size_t n = grains.size();
+  const double skin = settings_.skin;
+  double r_max = 0.0;
+  for (double r : grains.radius) r_max = std::max(r_max, r);
+  Grid grid = build_grid(grains, 2.0 * r_max + skin);
+
+  // Spatial reordering: grains sorted by cell, so that a cell's grains are neighbours in memory.
+  bool reordered = false;
+  std::vector<std::uint32_t> new_index;
+  if (settings_.sort_every > 0 && rebuilds_ % std::uint64_t(settings_.sort_every) == 0 && n > 0) {
+    const std::vector<std::uint32_t> order = grid.items;  // old index of new index k
+    grains.permute(order);
+    new_index.resize(n);
+    for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
+    grid = build_grid(grains, grid.cell);
+    reordered = true;
+  }
+  const std::vector<std::uint32_t>* remap = reordered ? &new_index : nullptr;
+  const std::vector<History> pair_history = collect_history(pairs, remap, true);
+  const std::vector<History> wall_history = collect_history(wall_contacts, remap, false);
+
+  // Grain pairs: each grain lists its partners of higher index, ascending.
+  std::vector<std::vector<std::uint32_t>> partners(n);
+  std::vector<std::uint32_t> counts(n, 0);
+  parallel_for(n, [&](std::size_t i) {
+    const Position pi = grains.pos[i];
+    const std::size_t c = grid.cell_of[i];
+    const std::size_t cx = c % grid.nx, cy = c / grid.nx;
+    auto& list = partners[i];
+    list.clear();
+    for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(cy + 1, grid.ny - 1); ++yy)
+      for (std::size_t xx = (cx > 0 ? cx - 1 : 0); xx <= std::min(cx + 1, grid.nx - 1); ++xx) {
+        const std::size_t cell = yy * grid.nx + xx;
+        for (std::uint32_t s = grid.start[cell]; s < grid.start[cell + 1]; ++s) {
+          const std::uint32_t j = grid.items[s];
+          if (j <= i) continue;
+          const double dx = grains.pos[j].x - pi.x, dy = grains.pos[j].y - pi.y;
+          const double reach = grains.radius[i] + grains.radius[j] + skin;
+          if (dx * dx + dy * dy < reach * reach) list.push_back(j);
+        }
+      }
+    std::sort(list.begin(), list.end());
+    counts[i] = static_cast<std::uint32_t>(list.size());
+  });
+  fill_set(pairs, partners, counts);
+
+  // Grain-wall candidates: every grain against every wall (walls are few).
+  parallel_for(n, [&](std::size_t i) {
+    auto& list = partners[i];
+    list.clear();
+    const Vec2 p{grains.pos[i].x, grains.pos[i].y};
+    const double reach = grains.radius[i] + skin;
+    for (std::size_t w = 0; w < walls.size(); ++w)
+      if (closest_on_segment(p, walls[w].a, walls[w].b).distance2 < reach * reach)
+        list.push_back(static_cast<std::uint32_t>(w));
+    counts[i] = static_cast<std::uint32_t>(list.size());
+  });
+  fill_set(wall_contacts, partners, counts);
+
+  apply_history(pairs, pair_history);
+  apply_history(wall_contacts, wall_history);
+  colour_contacts(n, pairs, wall_contacts, colouring);
+
+  grain_ref_ = grains.pos;
+  wall_ref_.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) wall_ref_[w] = walls[w].displacement;
+  ++rebuilds_;
+  return reordered;
+}
+
+void colour_contacts(std::size_t grain_count, const ContactSet& pairs, const ContactSet& wall_contacts,
+                     Colouring& colouring) {
+  std::vector<std::uint64_t> used(grain_count, 0);
+  std::vector<std::uint8_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
+  std::size_t colours = 1;
+  auto pick = [&](std::uint64_t mask) -> std::uint8_t {
+    if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
+                                             "reduce neighbor.skin or the size ratio of the grains");
+    const auto c = static_cast<std::uint8_t>(std::countr_one(mask));
+    colours = std::max<std::size_t>(colours, std::size_t(c) + 1);
+    return c;
+  };
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+    const std::uint8_t c = pick(used[i] | used[j]);
+    pair_colour[k] = c;
+    used[i] |= std::uint64_t(1) << c;
+    used[j] |= std::uint64_t(1) << c;
+  }
+  for (std::size_t k = 0; k < wall_contacts.size(); ++k) {
+    const std::uint32_t i = wall_contacts.first[k];
+    const std::uint8_t c = pick(used[i]);
+    wall_colour[k] = c;
+    used[i] |= std::uint64_t(1) << c;
+  }
+  auto bucket = [&](const std::vector<std::uint8_t>& colour, std::vector<std::uint32_t>& offsets,
+                    std::vector<std::uint32_t>& order) {
+    offsets.assign(colours + 1, 0);
+    for (std::uint8_t c : colour) ++offsets[std::size_t(c) + 1];
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    order.resize(colour.size());
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t k = 0; k < colour.size(); ++k) order[fill[colour[k]]++] = static_cast<std::uint32_t>(k);
+  };
+  bucket(pair_colour, colouring.pair_offsets, colouring.pair_order);
+  bucket(wall_colour, colouring.wall_offsets, colouring.wall_order);
+}
+
+}  // namespace shearbox

@@ -1,0 +1,59 @@
+#pragma once
+// Neighbour search whose cost grows linearly with the number of grains: a cell grid finds the
+// candidates within (r_i + r_j + skin), kept as a Verlet list until some grain or wall has moved
+// far enough that a new contact could be missed. Every `sort_every` rebuilds the grains are
+// reordered along the cell grid so that neighbours sit close in memory.
+#include <cstdint>
+#include <vector>
+
+#include "engine/contacts.hpp"
+#include "engine/grains.hpp"
+#include "engine/walls.hpp"
+
+namespace shearbox {
+
+struct NeighborSettings {
+  double skin = 1e-4;   // m, extra distance kept in the candidate list
+  int sort_every = 25;  // rebuilds between spatial reorderings of the grains (0: never)
+};
+
+class NeighborList {
+ public:
+  explicit NeighborList(NeighborSettings settings) : settings_(settings) {}
+
+  // True when a grain may have come within reach of one it was not listed with.
+  bool stale(const Grains& grains, const Walls& walls) const;
+
+  // Builds the candidate lists, carrying the history (xi, dashpot forces) of candidates that
+  // persist, and colours them. May reorder the grains; returns true if it did.
+  bool rebuild(Grains& grains, const Walls& walls, ContactSet& pairs, ContactSet& wall_contacts,
+               Colouring& colouring);
+
+  std::uint64_t rebuilds() const { return rebuilds_; }
+  const NeighborSettings& settings() const { return settings_; }
+
+  // Restart support: what decides when the next rebuild and reordering happen.
+  struct State {
+    std::vector<Position> grain_ref;
+    std::vector<Vec2> wall_ref;
+    std::uint64_t rebuilds = 0;
+  };
+  State state() const { return {grain_ref_, wall_ref_, rebuilds_}; }
+  void restore(State s) {
+    grain_ref_ = std::move(s.grain_ref);
+    wall_ref_ = std::move(s.wall_ref);
+    rebuilds_ = s.rebuilds;
+  }
+
+ private:
+  NeighborSettings settings_;
+  std::vector<Position> grain_ref_;  // grain positions at the last build
+  std::vector<Vec2> wall_ref_;       // wall displacements at the last build
+  std::uint64_t rebuilds_ = 0;
+};
+
+// Greedy colouring of the candidates (pairs first, then wall contacts) in list order.
+void colour_contacts(std::size_t grain_count, const ContactSet& pairs,
+                     const ContactSet& wall_contacts, Colouring& colouring);
+
+}  // namespace shearbox

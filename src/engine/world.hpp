@@ -1,0 +1,124 @@
+#pragma once
+// The engine: disks among segment walls under gravity, advanced one step at a time. It knows
+// nothing of shear boxes; drivers (scenarios) set wall velocities between steps and read the
+// state, contacts, wall forces and energy ledger.
+//
+// One step, dt (docs/integrator.md says why):
+//   1. contact geometry at x_n; springs (normal kn*delta, tangential -ks*xi) and gravity are
+//      explicit: v* = v_n + dt M^-1 (F_spring + F_gravity);
+//   2. the dashpots are implicit, (M + dt C) v_{n+1} = M v*, solved by projected Gauss-Seidel
+//      over the contacts with accumulated dashpot forces; each visit is an exact two-body solve
+//      whose impulse is equal and opposite, and is projected on Fn >= 0 and |Ft| <= mu*Fn;
+//   3. x_{n+1} = x_n + dt v_{n+1}; xi_{n+1} = xi + dt u_t(v_{n+1}).
+#include <cstdint>
+#include <string>
+
+#include "engine/contact_law.hpp"
+#include "engine/contacts.hpp"
+#include "engine/energy.hpp"
+#include "engine/grains.hpp"
+#include "engine/neighbor.hpp"
+#include "engine/walls.hpp"
+
+namespace shearbox {
+
+enum class Scheme {
+  implicit_dashpots,  // default: stable at Table 1 and dt = 1e-4 s
+  explicit_euler,     // symplectic Euler with the dashpots at v_n (what LAMMPS-like codes do)
+};
+
+struct IntegratorSettings {
+  Scheme scheme = Scheme::implicit_dashpots;
+  int max_sweeps = 50;       // Gauss-Seidel sweeps per step at most
+  double tolerance = 1e-8;   // m/s: stop when no sweep changes a contact's velocity by more
+  bool warm_start = true;    // start each step from the last step's dashpot forces
+};
+
+struct WorldSettings {
+  double dt = 1e-4;                 // s
+  Vec2 gravity{0.0, -9.81};         // m/s^2
+  IntegratorSettings integrator;
+  NeighborSettings neighbor;
+};
+
+struct SolverStats {
+  std::uint64_t steps = 0;
+  std::uint64_t sweeps = 0;         // total over all steps
+  int last_sweeps = 0;
+  int max_sweeps_used = 0;
+  std::uint64_t unconverged_steps = 0;  // steps that hit max_sweeps
+  double last_residual = 0.0;       // m/s, the largest velocity change of the last sweep
+};
+
+class World {
+ public:
+  World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings settings);
+
+  void step();
+  void run(std::uint64_t steps) {
+    for (std::uint64_t s = 0; s < steps; ++s) step();
+  }
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return step_count_; }
+  double dt() const { return settings_.dt; }
+  const WorldSettings& settings() const { return settings_; }
+
+  Grains& grains() { return grains_; }
+  const Grains& grains() const { return grains_; }
+  Walls& walls() { return walls_; }
+  const Walls& walls() const { return walls_; }
+  const ContactLawTable& laws() const { return laws_; }
+  const ContactSet& pairs() const { return pairs_; }
+  const ContactSet& wall_contacts() const { return wall_contacts_; }
+  const EnergyLedger& ledger() const { return ledger_; }
+  const SolverStats& solver_stats() const { return stats_; }
+  const NeighborList& neighbor_list() const { return neighbors_; }
+
+  // State energies, J/m: kinetic (translation + spin), gravitational (relative to y = 0) and
+  // elastic (springs of the current contacts).
+  double kinetic_energy() const;
+  double potential_energy() const;
+  double elastic_energy() const { return elastic_energy_; }
+
+  // Contact point of candidate k (pairs or wall contacts), m.
+  Vec2 pair_point(std::size_t k) const;
+  Vec2 wall_contact_point(std::size_t k) const;
+  // Total contact force on the first grain of candidate k, N/m (zero when not in contact).
+  Vec2 pair_force(std::size_t k) const;
+  Vec2 wall_contact_force(std::size_t k) const;
+
+  // Forces the solver is about to act with come from the current lists; call after changing
+  // grains or walls by hand (e.g. after placing them) so that the lists are rebuilt.
+  void invalidate_neighbors() { force_rebuild_ = true; }
+
+ private:
+  template <class Visit>
+  double for_each_contact_in_order(Visit&& visit);
+  void contact_geometry();
+  double drop_duplicate_wall_ends();
+  void apply_springs_and_gravity();
+  void solve_dashpots_implicit();
+  void apply_dashpots_explicit();
+  void finish_contacts();
+  void drift();
+
+  Grains grains_;
+  Walls walls_;
+  ContactLawTable laws_;
+  WorldSettings settings_;
+  NeighborList neighbors_;
+  ContactSet pairs_;
+  ContactSet wall_contacts_;
+  Colouring colouring_;
+  std::vector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
+  std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
+  EnergyLedger ledger_;
+  SolverStats stats_;
+  double elastic_energy_ = 0.0;
+  double time_ = 0.0;
+  std::uint64_t step_count_ = 0;
+  bool force_rebuild_ = true;
+};
+
+}  // namespace shearbox
