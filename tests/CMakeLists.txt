@@ -1,17 +1,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test program per layer: tests/<layer>/*.cpp.
+# One test program per layer, tests/<layer>/*.cpp, linked to that layer only, so that a layer's
+# tests build and run while other layers are being changed. The cli tests run the program itself.
 foreach(layer engine measure output scene scenarios cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
   if(sources)
     add_executable(test_${layer} ${sources})
-    target_link_libraries(test_${layer} PRIVATE shearbox_scenarios GTest::gtest_main)
+    if(layer STREQUAL "cli")
+      target_link_libraries(test_${layer} PRIVATE shearbox_scenarios GTest::gtest_main)
+      add_dependencies(test_${layer} shearbox)
+    else()
+      target_link_libraries(test_${layer} PRIVATE shearbox_${layer} GTest::gtest_main)
+    endif()
     target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${layer} PRIVATE
-      SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_BINARY="$<TARGET_FILE:shearbox>")
-    add_dependencies(test_${layer} shearbox)
+      SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_BINARY="${CMAKE_BINARY_DIR}/shearbox")
     shearbox_warnings(test_${layer})
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${layer})
   endif()
 endforeach()
+
+# The report (Python, through Debian's /usr/bin/python3 and its python3-* packages).
+if(EXISTS ${CMAKE_SOURCE_DIR}/report/tests)
+  add_test(NAME report_python
+           COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_SOURCE_DIR}/report/tests -t ${CMAKE_SOURCE_DIR}/report -v)
+  set_tests_properties(report_python PROPERTIES TIMEOUT 900 LABELS report
+                       ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/report;MPLBACKEND=Agg;SHEARBOX_BINARY=${CMAKE_BINARY_DIR}/shearbox")
+endif()
