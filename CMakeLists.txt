@@ -26,7 +26,8 @@ add_compile_options(-ffp-contract=off)
 
 function(shearbox_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                         -Wno-sign-conversion)
+                         -Wno-sign-conversion
+                         -Wno-missing-field-initializers)  # designated initializers rely on defaults
   if(SHEARBOX_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -47,7 +48,7 @@ function(shearbox_layer name)
   endif()
 endfunction()
 
-shearbox_layer(engine OpenMP::OpenMP_CXX)
+shearbox_layer(engine OpenMP::OpenMP_CXX fmt::fmt)
 shearbox_layer(measure shearbox_engine)
 shearbox_layer(output shearbox_engine fmt::fmt nlohmann_json::nlohmann_json)
 shearbox_layer(scene shearbox_engine PkgConfig::TOMLPP fmt::fmt)

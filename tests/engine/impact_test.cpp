@@ -1,0 +1,100 @@
+// Normal impacts, grain-grain (equal and unequal masses) and grain-wall, against the no-tension
+// dashpot solution, for several damping ratios, at a step of 1/100 of the contact duration.
+#include <gtest/gtest.h>
+
+#include "paper_constants.hpp"
+
+namespace shearbox::test {
+namespace {
+
+// Steps per contact duration: the law, not the discretisation, is under test.
+constexpr double kStepsPerContact = 400.0;
+
+struct Measured {
+  double restitution;
+  double duration;
+};
+
+// Two grains approach head-on at relative speed v0 (no gravity); returns their restitution and
+// how long the force was non-zero.
+Measured pair_impact(double r1, double r2, ContactLaw law, double dt) {
+  Grains g;
+  const double v0 = 0.1;
+  g.add({0.0, 0.0}, {0.5 * v0, 0.0, 0.0}, r1, kDensity, 0);
+  g.add({r1 + r2 + 1e-6, 0.0}, {-0.5 * v0, 0.0, 0.0}, r2, kDensity, 0);
+  World world(std::move(g), {}, paper_laws(law), settings(dt));
+  double contact_time = 0.0;
+  for (int s = 0; s < 200000; ++s) {
+    world.step();
+    bool touching = false;
+    for (std::size_t k = 0; k < world.pairs().size(); ++k) touching |= world.pairs().fn[k] > 0.0 && world.pairs().row[k].active;
+    if (touching) contact_time += dt;
+    const auto& v = world.grains().vel;
+    if (!touching && contact_time > 0.0 && v[1].vx - v[0].vx > 0.0) break;
+  }
+  const auto& v = world.grains().vel;
+  return {(v[1].vx - v[0].vx) / v0, contact_time};
+}
+
+Measured wall_impact(ContactLaw law, double dt) {
+  Grains g;
+  const double v0 = 0.1;
+  g.add({0.0, kRadius + 1e-6}, {0.0, -v0, 0.0}, kRadius, kDensity, 0);
+  Walls walls{Wall{.name = "floor", .a = {-1.0, 0.0}, .b = {1.0, 0.0}, .material = 1}};
+  World world(std::move(g), std::move(walls), paper_laws(grain_grain(), law), settings(dt));
+  double contact_time = 0.0;
+  for (int s = 0; s < 200000; ++s) {
+    world.step();
+    const bool touching = world.wall_contacts().size() > 0 && world.wall_contacts().row[0].active &&
+                          world.wall_contacts().fn[0] > 0.0;
+    if (touching) contact_time += dt;
+    if (!touching && contact_time > 0.0 && world.grains().vel[0].vy > 0.0) break;
+  }
+  return {world.grains().vel[0].vy / v0, contact_time};
+}
+
+class PairImpact : public ::testing::TestWithParam<double> {};
+
+TEST_P(PairImpact, EqualMassesMatchTheNoTensionSolution) {
+  const double zeta = GetParam();
+  const double m_eff = kMass / 2.0;
+  ContactLaw law = grain_grain();
+  law.eta_n = zeta * critical_damping(law.kn, m_eff);
+  const Impact exact = no_tension_impact(law.kn, law.eta_n, m_eff);
+  const Measured m = pair_impact(kRadius, kRadius, law, exact.duration / kStepsPerContact);
+  // First-order scheme (about 2 % error at 100 steps) at 400 steps a contact: 1 % on e (absolute 0.002 near e -> 0), 1 % on time.
+  EXPECT_NEAR(m.restitution, exact.restitution, std::max(0.01 * exact.restitution, 0.002)) << "zeta " << zeta;
+  EXPECT_NEAR(m.duration, exact.duration, 0.01 * exact.duration) << "zeta " << zeta;
+}
+
+INSTANTIATE_TEST_SUITE_P(DampingRatios, PairImpact, ::testing::Values(0.0, 0.1, 0.3, 0.707, 1.0, 1.5));
+
+TEST(PairImpact, UnequalMassesUseTheReducedMass) {
+  const double r2 = 0.8e-3;  // m2 = 2.56 m1
+  const double m1 = kMass, m2 = kDensity * std::numbers::pi * r2 * r2;
+  const double m_eff = m1 * m2 / (m1 + m2);
+  ContactLaw law = grain_grain();  // eta = 7.10: zeta = 7.10 / (2 sqrt(m_eff k))
+  const Impact exact = no_tension_impact(law.kn, law.eta_n, m_eff);
+  const Measured m = pair_impact(kRadius, r2, law, exact.duration / kStepsPerContact);
+  EXPECT_NEAR(m.restitution, exact.restitution, 0.01 * exact.restitution);
+  EXPECT_NEAR(m.duration, exact.duration, 0.01 * exact.duration);
+}
+
+TEST(PairImpact, Table1GrainGrainIsCriticallyDamped) {
+  const Impact exact = no_tension_impact(20000.0, 7.10, kMass / 2.0);
+  EXPECT_NEAR(exact.restitution, 0.135, 0.002);
+  const Measured m = pair_impact(kRadius, kRadius, grain_grain(), exact.duration / kStepsPerContact);
+  EXPECT_NEAR(m.restitution, exact.restitution, 0.01 * exact.restitution);
+}
+
+TEST(WallImpact, Table1GrainWallMatchesTheNoTensionSolution) {
+  const ContactLaw law = grain_wall();
+  const Impact exact = no_tension_impact(law.kn, law.eta_n, kMass);  // zeta = 0.707
+  EXPECT_NEAR(exact.restitution, 0.208, 0.002);
+  const Measured m = wall_impact(law, exact.duration / kStepsPerContact);
+  EXPECT_NEAR(m.restitution, exact.restitution, 0.01 * exact.restitution);
+  EXPECT_NEAR(m.duration, exact.duration, 0.01 * exact.duration);
+}
+
+}  // namespace
+}  // namespace shearbox::test
