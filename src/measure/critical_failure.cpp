@@ -20,13 +20,11 @@ Drop largest_drop(std::span<const double> x, std::span<const double> y, double w
   std::deque<std::size_t> candidates;
   std::size_t next = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    while (next < x.size() && x[next] <= x[i] + window) {
-      if (x[next] > x[i]) {
-        while (!candidates.empty() && y[candidates.back()] > y[next]) candidates.pop_back();
-        candidates.push_back(next);
-      }
-      ++next;
+    for (; next < x.size() && x[next] <= x[i] + window; ++next) {
+      while (!candidates.empty() && y[candidates.back()] > y[next]) candidates.pop_back();
+      candidates.push_back(next);
     }
+    // x is sorted, so the points at or before x[i] are at the front.
     while (!candidates.empty() && x[candidates.front()] <= x[i]) candidates.pop_front();
     if (candidates.empty()) continue;
     const std::size_t k = candidates.front();

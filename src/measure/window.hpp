@@ -15,7 +15,7 @@ struct Rect {
 };
 
 // Number of bands of `width` that cover `length`; the last one may be narrower. The relative
-// slack keeps 60 mm / 1 mm at 60 bands when the division rounds up past the integer.
+// slack keeps 24 mm / 1.2 mm at 20 bands although the division gives 20.000000000000004.
 inline std::size_t band_count(double length, double width) {
   if (!(length > 0.0) || !(width > 0.0)) return 0;
   return static_cast<std::size_t>(std::ceil(length / width * (1.0 - 1e-12)));

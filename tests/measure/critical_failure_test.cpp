@@ -54,6 +54,9 @@ TEST(LargestDrop, WindowIsOpenBelowAndClosedAbove) {
   EXPECT_DOUBLE_EQ(same.drop, 1.0);
   EXPECT_EQ(same.trough_index, 2u);
   EXPECT_TRUE(std::isnan(largest_drop(xs, ys, 0.5).drop));  // no window holds a later sample
+  // A flat trough: the earliest of its points.
+  const Drop flat = largest_drop(x, std::vector<double>{5, 1, 1, 3}, 2.0);
+  EXPECT_EQ(flat.trough_index, 1u);
 }
 
 TEST(LargestDrop, RisingSeriesHasNoPositiveDrop) {

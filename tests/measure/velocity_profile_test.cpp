@@ -49,6 +49,10 @@ TEST(ShearZoneWidth, LinearProfile) {
   const std::vector<ProfileBin> p = velocity_profile(g, 0.0, 1.0, 0.0, H, 2e-3);
   EXPECT_NEAR(shear_zone_width(p, 0.0, v0), 0.8 * H, 1e-9 * H);
   EXPECT_NEAR(shear_zone_width(p, v0, 0.0), 0.8 * H, 1e-9 * H);
+  // Empty bins are bridged by the interpolation: still exact for a linear profile.
+  std::vector<ProfileBin> gappy = p;
+  for (std::size_t b : {5u, 6u, 12u}) gappy[b] = {gappy[b].y_low, gappy[b].y_high, gappy[b].y_mid, NAN, 0};
+  EXPECT_NEAR(shear_zone_width(gappy, 0.0, v0), 0.8 * H, 1e-9 * H);
 }
 
 // v = v0 (1 - tanh((y - yc) / w)) / 2: the fraction is 0.9 at tanh = -0.8 and 0.1 at tanh = 0.8,
