@@ -15,8 +15,8 @@ struct SurfacePoint {
 // Columns of `column_width` from x0 to x1 (the last one may be narrower); a grain belongs to the
 // column that holds its centre, half-open [left, right). "Touches the bed" means at least one
 // active contact, with a grain or a wall, in the last step: a grain in flight over the bed does
-// not make the surface (two grains colliding in flight would, for the step they touch). A column with no such grain gets y = NaN, so that a gap is visible as a
-// gap rather than a made-up height.
+// not make the surface (two grains colliding in flight would, for the steps they touch). A column
+// with no such grain gets y = NaN, so that a gap shows as a gap rather than a made-up height.
 std::vector<SurfacePoint> free_surface(const World& world, double x0, double x1, double column_width);
 
 // Per grain, 1 if it had an active contact (grain or wall) in the last step.
