@@ -107,7 +107,9 @@ def fig9(sets):
     ax.set_ylabel("upper sum of contact forces (N/m)", color=style.COLOURS["upper"])
     twin.set_ylabel("force on the upper box (N/m)")
     twin.grid(False)
-    ax.legend(handles=[h for h in handles if h is not None], loc="lower right")
+    # Below the axes: the four curves fill the plot, a legend inside would hide one.
+    ax.legend(handles=[h for h in handles if h is not None], loc="upper center",
+              bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.set_title("Fig. 9: sum of contact forces in the upper box and shear force")
     return fig
 

@@ -1,0 +1,82 @@
+"""Each claim holds on the synthetic run made to satisfy it, and fails on a run whose data
+contradict it (tests/synthetic.py DOCTORED), with the other claims untouched."""
+
+import unittest
+
+from shearbox_report import claims, results
+
+from . import synthetic
+from .helpers import TemporaryFolder
+
+# Claims 1 and 2 read the snapshots; the others only the time series, so their doctored runs
+# are written without snapshots to keep the suite fast.
+NEEDS_SNAPSHOTS = {1, 2}
+LIGHT_SNAPSHOTS = dict(snapshot_step_mm=0.5, dense_failure=False)
+
+
+class SevenClaims(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = TemporaryFolder("claims-")
+        synthetic.write_run(cls.folder.join("base"), **LIGHT_SNAPSHOTS)
+        cls.base = claims.evaluate(results.Run(cls.folder.join("base")))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.folder.remove()
+
+    def doctored(self, claim_id):
+        path = self.folder.join("doctored_%d" % claim_id)
+        options = dict(LIGHT_SNAPSHOTS) if claim_id in NEEDS_SNAPSHOTS else {"with_snapshots": False}
+        synthetic.write_run(path, **options, **synthetic.DOCTORED[claim_id])
+        return claims.evaluate(results.Run(path))
+
+    def test_all_seven_hold_on_the_undoctored_run(self):
+        self.assertEqual([c["id"] for c in self.base], list(range(1, 8)))
+        for c in self.base:
+            with self.subTest(claim=c["id"]):
+                self.assertTrue(c["holds"], "claim %d: %s %s" % (c["id"], c["note"], c["measured"]))
+
+    def test_each_doctored_series_contradicts_its_claim(self):
+        for claim_id in range(1, 8):
+            with self.subTest(claim=claim_id):
+                verdicts = self.doctored(claim_id)
+                self.assertFalse(verdicts[claim_id - 1]["holds"], verdicts[claim_id - 1])
+                # Doctoring one claim leaves the time-series claims that do not depend on it
+                # standing (claims 1 and 2 cannot be tested without snapshots).
+                for other in verdicts:
+                    if other["id"] != claim_id and (claim_id in NEEDS_SNAPSHOTS
+                                                    or other["id"] not in NEEDS_SNAPSHOTS):
+                        self.assertTrue(other["holds"], other)
+
+    def test_claim3_one_wall_only_fails(self):
+        path = self.folder.join("one_wall")
+        synthetic.write_run(path, with_snapshots=False,
+                            bursts=((0.8, 0.05), (1.6, 0.06), (2.37, 0.05)))
+        verdict = claims.evaluate(results.Run(path))[2]
+        self.assertEqual(verdict["measured"]["near_wall_fraction"], 1.0)
+        self.assertFalse(verdict["holds"])
+
+    def test_claim4_lower_sum_rising_fails(self):
+        path = self.folder.join("lower_rising")
+        synthetic.write_run(path, with_snapshots=False, lower_slope=+1.5)
+        self.assertFalse(claims.evaluate(results.Run(path))[3]["holds"])
+
+    def test_claim5_porosity_flat_fails(self):
+        path = self.folder.join("porosity_flat")
+        synthetic.write_run(path, with_snapshots=False, porosity_slope=0.0)
+        verdict = claims.evaluate(results.Run(path))[4]
+        self.assertFalse(verdict["measured"]["porosity_upper"]["significant"])
+        self.assertFalse(verdict["holds"])
+
+    def test_claim5_upper_sum_flat_in_the_window_fails(self):
+        path = self.folder.join("upper_flat")
+        synthetic.write_run(path, with_snapshots=False, upper_window_slope=0.0)
+        verdicts = claims.evaluate(results.Run(path))
+        self.assertFalse(verdicts[4]["measured"]["contact_force_sum_upper"]["significant"])
+        self.assertFalse(verdicts[4]["holds"])
+        self.assertTrue(verdicts[3]["holds"])  # the failure itself is still there
+
+
+if __name__ == "__main__":
+    unittest.main()
