@@ -36,6 +36,7 @@ NEAR_WALL_FRACTION = 2.0 / 3.0 # claim 3
 DROP_WINDOW_MM = 0.2           # claim 4: the failure's drop is found within this much shear
 DROP_FRACTION = 0.10           # claim 4
 PEAK_TOLERANCE_MM = 0.01       # claim 4: the peak at f is the highest row within this of f
+EDGE_MM = 1e-9                 # window edges: displacements like 2.37 - 0.87 are not exact
 INTERLOCK_WINDOW_MM = 0.87     # claim 5: the paper's 1.5 to 2.37 mm
 SIGNIFICANCE = 2.0             # claim 5: standard errors
 R_RAW = 0.7                    # claim 6
@@ -207,7 +208,7 @@ def drop_at(d, upper, f):
 
 def critical_failure_test(d, upper, lower, f):
     d, upper, lower = (np.asarray(v, dtype=float) for v in (d, upper, lower))
-    before = d <= f
+    before = (d <= f + EDGE_MM) & np.isfinite(upper) & np.isfinite(lower)
     slope_upper = slope_lower = float("nan")
     if before.sum() >= 2 and np.ptp(d[before]) > 0:
         slope_upper = stats.linear_fit(d[before], upper[before])[1]
@@ -254,7 +255,7 @@ def claim4(run):
 def interlocking_test(d, contacts, porosity, upper, f):
     d = np.asarray(d, dtype=float)
     start = max(f - INTERLOCK_WINDOW_MM, 0.0)
-    window = (d >= start) & (d <= f)
+    window = (d >= start - EDGE_MM) & (d <= f + EDGE_MM)
     fits = {name: stats.slope_with_ar1_error(d[window], np.asarray(v, dtype=float)[window])
             for name, v in (("contacts_upper", contacts), ("porosity_upper", porosity),
                             ("contact_force_sum_upper", upper))}
@@ -283,6 +284,9 @@ def claim5(run):
 
 # --- 6. shear force follows the upper sum -------------------------------------------------------
 def correlation_test(d, shear_force, upper):
+    d, shear_force, upper = (np.asarray(v, dtype=float) for v in (d, shear_force, upper))
+    ok = np.isfinite(d) & np.isfinite(shear_force) & np.isfinite(upper)
+    d, shear_force, upper = d[ok], shear_force[ok], upper[ok]
     r = stats.pearson(shear_force, upper)
     r_detrended = stats.pearson(stats.detrended(d, shear_force), stats.detrended(d, upper))
     measured = {"r": r, "r_detrended": r_detrended,
@@ -331,7 +335,7 @@ def crossing_rate(d, net, lo, hi):
     from the previous row's displacement (0 for the first)."""
     d = np.asarray(d, dtype=float)
     widths = np.diff(np.concatenate([[0.0], d]))
-    rows = (d > lo) & (d <= hi)
+    rows = (d > lo + EDGE_MM) & (d <= hi + EDGE_MM)
     span = float(np.sum(widths[rows]))
     return (float(np.sum(np.asarray(net)[rows])) / span if span > 0 else float("nan")), span
 

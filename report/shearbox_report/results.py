@@ -143,11 +143,16 @@ class Run:
         return values[self.stage_mask(stage)]
 
     def stage_mask(self, stage):
-        if "stage" not in self.series:
-            # No stage column: a row is part of the shear stage once the box has moved.
-            moved = self.series["shear_displacement_mm"] > 0
-            return moved if stage == "shear" else ~moved
-        return np.array([str(s) == stage for s in self.series["stage"]])
+        key = ("stage", stage)
+        if key not in self._cache:
+            if "stage" in self.series:
+                mask = np.array([str(s) == stage for s in self.series["stage"]], dtype=bool)
+            else:
+                # No stage column: a row is part of the shear stage once the box has moved.
+                moved = self.series["shear_displacement_mm"] > 0
+                mask = moved if stage == "shear" else ~moved
+            self._cache[key] = mask
+        return self._cache[key]
 
     def shear(self, column):
         return self.column(column, "shear")

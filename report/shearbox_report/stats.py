@@ -81,7 +81,7 @@ def runs(condition):
 def drop_after(d, u, i, window_mm):
     """Drop of u from row i to its lowest value within the next window_mm of displacement:
     (drop, row of the lowest value); (0, i) if no row follows."""
-    end = np.searchsorted(d, d[i] + window_mm + 1e-12, side="right")
+    end = np.searchsorted(d, d[i] + window_mm + 1e-9, side="right")
     if end <= i + 1:
         return 0.0, i
     j = i + 1 + int(np.argmin(u[i + 1:end]))

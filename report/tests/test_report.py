@@ -118,7 +118,7 @@ class ReportOfARun(unittest.TestCase):
     def test_claim5_slopes_agree_with_timeseries(self):
         s, m = self.series, self.claims[5]["measured"]
         lo, hi = m["window_mm"]
-        rows = (s["shear_displacement_mm"] >= lo) & (s["shear_displacement_mm"] <= hi)
+        rows = (s["shear_displacement_mm"] >= lo - 1e-9) & (s["shear_displacement_mm"] <= hi + 1e-9)
         self.assertEqual(m["rows"], int(rows.sum()))
         for column, key in (("contacts_upper", "contacts_upper"),
                             ("porosity_upper", "porosity_upper"),
@@ -137,7 +137,7 @@ class ReportOfARun(unittest.TestCase):
         s, m = self.series, self.claims[7]["measured"]
         d, f = s["shear_displacement_mm"], m["f_mm"]
         net = s["crossed_down"] - s["crossed_up"]
-        after = (d > f) & (d <= f + 0.5)
+        after = (d > f + 1e-9) & (d <= f + 0.5 + 1e-9)
         self.assertAlmostEqual(m["net_down_per_mm_after"], net[after].sum() / m["span_after_mm"])
         self.assertAlmostEqual(m["span_after_mm"], 0.5, places=6)
 

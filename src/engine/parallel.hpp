@@ -12,8 +12,12 @@ inline constexpr std::size_t kReductionBlock = 4096;
 
 template <class Body>
 void parallel_for(std::size_t n, Body&& body) {
+  if (n < kParallelThreshold) {
+    for (std::size_t k = 0; k < n; ++k) body(k);
+    return;
+  }
   const long count = static_cast<long>(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
+#pragma omp parallel for schedule(static)
   for (long k = 0; k < count; ++k) body(static_cast<std::size_t>(k));
 }
 
@@ -22,14 +26,19 @@ template <class Acc, class Body>
 Acc blocked_reduce(std::size_t n, Body&& body) {
   const std::size_t blocks = (n + kReductionBlock - 1) / kReductionBlock;
   std::vector<Acc> partial(blocks);
-  const long count = static_cast<long>(blocks);
-#pragma omp parallel for schedule(static) if (n >= kParallelThreshold)
-  for (long b = 0; b < count; ++b) {
+  auto block = [&](std::size_t b) {
     Acc acc{};
-    const std::size_t begin = static_cast<std::size_t>(b) * kReductionBlock;
+    const std::size_t begin = b * kReductionBlock;
     const std::size_t end = begin + kReductionBlock < n ? begin + kReductionBlock : n;
     for (std::size_t k = begin; k < end; ++k) body(acc, k);
-    partial[static_cast<std::size_t>(b)] = acc;
+    partial[b] = acc;
+  };
+  if (n < kParallelThreshold) {
+    for (std::size_t b = 0; b < blocks; ++b) block(b);
+  } else {
+    const long count = static_cast<long>(blocks);
+#pragma omp parallel for schedule(static)
+    for (long b = 0; b < count; ++b) block(static_cast<std::size_t>(b));
   }
   Acc total{};
   for (const Acc& p : partial) total += p;

@@ -107,30 +107,34 @@ struct EnergySums {
 template <class Visit>
 double World::for_each_contact_in_order(Visit&& visit) {
   double largest = 0.0;
+  auto pair = [&](std::uint32_t k) {
+    ContactRow& r = pairs_.row[k];
+    if (!r.active) return 0.0;
+    const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
+    return visit(r, Body{&grains_.vel[i], grains_.inv_mass[i], grains_.inv_inertia[i]},
+                 Body{&grains_.vel[j], grains_.inv_mass[j], grains_.inv_inertia[j]});
+  };
+  auto wall = [&](std::uint32_t k) {
+    ContactRow& r = wall_contacts_.row[k];
+    if (!r.active) return 0.0;
+    const std::uint32_t i = wall_contacts_.first[k];
+    const Wall& w = walls_[wall_contacts_.second[k]];
+    Velocity wall_velocity{w.velocity.x, w.velocity.y, 0.0};  // immovable: inverse mass 0
+    return visit(r, Body{&grains_.vel[i], grains_.inv_mass[i], grains_.inv_inertia[i]}, Body{&wall_velocity, 0.0, 0.0});
+  };
+  // A colour is split among threads only when it is large enough to pay for the fork.
+  auto run = [&](const std::vector<std::uint32_t>& order, long begin, long end, auto&& body) {
+    if (end - begin >= long(kParallelThreshold / 4)) {
+#pragma omp parallel for schedule(static) reduction(max : largest)
+      for (long n = begin; n < end; ++n) largest = std::max(largest, body(order[std::size_t(n)]));
+    } else {
+      for (long n = begin; n < end; ++n) largest = std::max(largest, body(order[std::size_t(n)]));
+    }
+  };
   const std::size_t colours = colouring_.colours();
   for (std::size_t c = 0; c < colours; ++c) {
-    const long pb = colouring_.pair_offsets[c], pe = colouring_.pair_offsets[c + 1];
-#pragma omp parallel for schedule(static) reduction(max : largest) if (pe - pb >= long(kParallelThreshold / 8))
-    for (long n = pb; n < pe; ++n) {
-      const std::uint32_t k = colouring_.pair_order[std::size_t(n)];
-      ContactRow& r = pairs_.row[k];
-      if (!r.active) continue;
-      const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-      largest = std::max(largest, visit(r, Body{&grains_.vel[i], grains_.inv_mass[i], grains_.inv_inertia[i]},
-                                        Body{&grains_.vel[j], grains_.inv_mass[j], grains_.inv_inertia[j]}));
-    }
-    const long wb = colouring_.wall_offsets[c], we = colouring_.wall_offsets[c + 1];
-#pragma omp parallel for schedule(static) reduction(max : largest) if (we - wb >= long(kParallelThreshold / 8))
-    for (long n = wb; n < we; ++n) {
-      const std::uint32_t k = colouring_.wall_order[std::size_t(n)];
-      ContactRow& r = wall_contacts_.row[k];
-      if (!r.active) continue;
-      const std::uint32_t i = wall_contacts_.first[k];
-      const Wall& wall = walls_[wall_contacts_.second[k]];
-      Velocity wall_velocity{wall.velocity.x, wall.velocity.y, 0.0};  // immovable: inverse mass 0
-      largest = std::max(largest, visit(r, Body{&grains_.vel[i], grains_.inv_mass[i], grains_.inv_inertia[i]},
-                                        Body{&wall_velocity, 0.0, 0.0}));
-    }
+    run(colouring_.pair_order, colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1], pair);
+    run(colouring_.wall_order, colouring_.wall_offsets[c], colouring_.wall_offsets[c + 1], wall);
   }
   return largest;
 }

@@ -1,0 +1,299 @@
+#include "scene/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "engine/geometry.hpp"
+#include "scene/generators.hpp"
+
+namespace shearbox {
+namespace {
+
+std::uint32_t material_by_name(const Scene& scene, ConfigTable& table, const std::string& key, const std::string& name) {
+  for (std::size_t k = 0; k < scene.materials.size(); ++k)
+    if (scene.materials[k].name == name) return std::uint32_t(k);
+  std::vector<std::string> known;
+  for (const Material& m : scene.materials) known.push_back(m.name);
+  const std::string near = closest_name(name, known);
+  table.error(key, fmt::format("names the material \"{}\", which no [[materials]] table defines{}", name,
+                               near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
+  return 0;
+}
+
+// Grains from a CSV file: x_m,y_m,radius_m and optionally vx_m_per_s,vy_m_per_s,spin_rad_per_s.
+void read_grain_csv(ConfigTable& t, Scene& scene, const std::filesystem::path& file, std::uint32_t material) {
+  std::ifstream in(file);
+  if (!in) {
+    t.error("file", fmt::format("cannot open \"{}\"", file.string()));
+    return;
+  }
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  {
+    std::stringstream header(line);
+    for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  }
+  const std::vector<std::string> known = {"x_m", "y_m", "radius_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s"};
+  std::vector<int> where(known.size(), -1);
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const auto it = std::find(known.begin(), known.end(), columns[c]);
+    if (it == known.end())
+      t.error("file", fmt::format("{}: column \"{}\" is not one of x_m, y_m, radius_m, vx_m_per_s, vy_m_per_s, spin_rad_per_s",
+                                  file.string(), columns[c]));
+    else
+      where[std::size_t(it - known.begin())] = int(c);
+  }
+  if (where[0] < 0 || where[1] < 0 || where[2] < 0) {
+    t.error("file", fmt::format("{}: the header must name x_m, y_m and radius_m", file.string()));
+    return;
+  }
+  const double density = scene.materials[material].density;
+  for (std::size_t row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    std::vector<double> v;
+    std::stringstream cells(line);
+    bool ok = true;
+    for (std::string c; std::getline(cells, c, ',');) {
+      char* end = nullptr;
+      const double x = std::strtod(c.c_str(), &end);
+      if (end == c.c_str() || !std::isfinite(x)) ok = false;
+      v.push_back(x);
+    }
+    auto at = [&](std::size_t k) { return where[k] >= 0 && std::size_t(where[k]) < v.size() ? v[std::size_t(where[k])] : 0.0; };
+    if (!ok || v.size() != columns.size()) {
+      t.error("file", fmt::format("{}:{}: expected {} numbers, got \"{}\"", file.string(), row, columns.size(), line));
+      continue;
+    }
+    if (!(at(2) > 0.0)) {
+      t.error("file", fmt::format("{}:{}: radius_m is {:g}, must be greater than 0", file.string(), row, at(2)));
+      continue;
+    }
+    scene.grains.add({at(0), at(1)}, {at(3), at(4), at(5)}, at(2), density, material);
+  }
+}
+
+}  // namespace
+
+std::uint32_t material_index(const Scene& scene, ConfigTable& table, const std::string& key) {
+  return material_by_name(scene, table, key, table.required_text(key));
+}
+
+void read_simulation(ConfigTable& root, Scene& scene) {
+  if (auto sim = root.table("simulation")) {
+    scene.name = sim->text("name", scene.name);
+    scene.settings.dt = sim->required_number("time_step", Range::positive());
+    scene.settings.gravity = sim->vec2("gravity", {0.0, -9.81});
+    scene.seed = std::uint64_t(sim->integer("seed", 1, Range::non_negative()));
+    scene.threads = int(sim->integer("threads", 0, Range::between(0, 1024)));
+    sim->finish();
+  }
+  if (auto integ = root.table("integrator")) {
+    IntegratorSettings& s = scene.settings.integrator;
+    const std::string scheme = integ->text("scheme", "implicit", {"implicit", "explicit"});
+    s.scheme = scheme == "explicit" ? Scheme::explicit_euler : Scheme::implicit_dashpots;
+    s.max_sweeps = int(integ->integer("max_sweeps", s.max_sweeps, Range::between(1, 100000)));
+    s.tolerance = integ->number("tolerance", s.tolerance, Range::positive());
+    s.warm_start = integ->boolean("warm_start", s.warm_start);
+    integ->finish();
+  }
+  if (auto nb = root.table("neighbor")) {
+    scene.settings.neighbor.skin = nb->number("skin", scene.settings.neighbor.skin, Range::positive());
+    scene.settings.neighbor.sort_every =
+        int(nb->integer("sort_every", scene.settings.neighbor.sort_every, Range::between(0, 1e9)));
+    nb->finish();
+  }
+}
+
+void read_materials(ConfigTable& root, Scene& scene) {
+  auto materials = root.tables("materials");
+  if (materials.empty() && !root.has("materials"))
+    root.error("materials", "is missing: at least one [[materials]] table (name, density) is required");
+  for (ConfigTable& m : materials) {
+    Material mat;
+    mat.name = m.required_text("name");
+    mat.density = m.number("density", 0.0, Range::non_negative());
+    for (const Material& other : scene.materials)
+      if (other.name == mat.name) m.error("name", fmt::format("\"{}\" names two materials", mat.name));
+    scene.materials.push_back(mat);
+    m.finish();
+  }
+  scene.laws = ContactLawTable(scene.materials.size());
+  for (ConfigTable& t : root.tables("interactions")) {
+    const std::vector<std::string> names = t.texts("between", 2);
+    const std::uint32_t a = material_by_name(scene, t, "between", names[0]);
+    const std::uint32_t b = material_by_name(scene, t, "between", names[1]);
+    ContactLaw law;
+    law.kn = t.required_number("kn", Range::positive());
+    law.ks = t.number("ks", 0.0, Range::non_negative());
+    law.eta_n = t.number("eta_n", 0.0, Range::non_negative());
+    law.eta_s = t.number("eta_s", 0.0, Range::non_negative());
+    law.mu = t.number("mu", 0.0, Range::non_negative());
+    if (!scene.materials.empty()) scene.laws.set(a, b, law);
+    t.finish();
+  }
+}
+
+void read_grains(ConfigTable& root, Scene& scene) {
+  std::size_t set_index = 0;
+  for (ConfigTable& t : root.tables("grains")) {
+    const std::string kind = t.required_text("kind", {"single", "lattice", "random", "csv"});
+    const std::uint32_t material = scene.materials.empty() ? 0 : material_index(scene, t, "material");
+    const double density = scene.materials.empty() ? 0.0 : scene.materials[material].density;
+    if (!scene.materials.empty() && !(density > 0.0))
+      t.error("material", fmt::format("material \"{}\" has density {:g}: grains need a density greater than 0",
+                                      scene.materials[material].name, density));
+    // Each generated set draws from its own stream, so adding a set does not move the others.
+    Random rng(scene.seed * 1000003ull + set_index++);
+    if (kind == "single") {
+      const Vec2 p = t.required_vec2("position");
+      const Vec2 v = t.vec2("velocity", {});
+      const double spin = t.number("spin", 0.0);
+      const double r = t.required_number("radius", Range::positive());
+      scene.grains.add({p.x, p.y}, {v.x, v.y, spin}, r, density, material);
+    } else if (kind == "csv") {
+      const std::string file = t.required_text("file");
+      if (!file.empty()) read_grain_csv(t, scene, scene.source.parent_path() / file, material);
+    } else {
+      RadiusSpec radius;
+      radius.radius = t.required_number("radius", Range::positive());
+      radius.spread = t.number("radius_spread", 0.0, Range{0.0, 1.0, false});
+      if (radius.spread >= 1.0) t.error("radius_spread", "must be below 1");
+      if (kind == "lattice") {
+        const std::string lattice = t.text("lattice", "square", {"square", "hex"});
+        const Vec2 origin = t.required_vec2("origin");
+        const double spacing = t.required_number("spacing", Range::positive());
+        const auto nx = std::size_t(t.required_integer("nx", Range{0, 1e8, true}));
+        const auto ny = std::size_t(t.required_integer("ny", Range{0, 1e8, true}));
+        if (spacing < 2.0 * radius.radius * (1.0 + radius.spread))
+          t.error("spacing", fmt::format("is {:g} m, must be at least the largest diameter, {:g} m, or grains overlap",
+                                         spacing, 2.0 * radius.radius * (1.0 + radius.spread)));
+        add_lattice_grains(scene.grains, lattice == "hex" ? LatticeKind::hex : LatticeKind::square, origin, spacing, nx,
+                           ny, radius, density, material, rng);
+      } else {
+        const std::vector<double> region = t.numbers("region", {});
+        const auto count = std::size_t(t.required_integer("count", Range{0, 1e9, true}));
+        const auto attempts = std::size_t(t.integer("max_attempts", 10000, Range{0, 1e9, true}));
+        if (region.size() != 4 || !(region[2] > region[0]) || !(region[3] > region[1])) {
+          t.error("region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0, in m");
+          continue;
+        }
+        const double fill = double(count) * std::numbers::pi * radius.radius * radius.radius /
+                            ((region[2] - region[0]) * (region[3] - region[1]));
+        const std::size_t placed = add_random_grains(scene.grains, scene.walls, {region[0], region[1], region[2], region[3]},
+                                                     count, radius, density, material, rng, attempts);
+        if (placed < count)
+          t.error("count", fmt::format("is {}, but only {} grains fit in the region without overlap (area fraction asked "
+                                       "{:.3f}; random placement jams near 0.55): enlarge the region or lower count",
+                                       count, placed, fill));
+      }
+    }
+    t.finish();
+  }
+}
+
+void read_walls(ConfigTable& root, Scene& scene) {
+  for (ConfigTable& t : root.tables("walls")) {
+    Wall w;
+    w.name = t.required_text("name");
+    w.a = t.required_vec2("from");
+    w.b = t.required_vec2("to");
+    w.velocity = t.vec2("velocity", {});
+    if (!scene.materials.empty()) w.material = material_index(scene, t, "material");
+    if (length(w.b - w.a) <= 0.0)
+      t.error("to", fmt::format("equals 'from' ([{:g}, {:g}]): a wall must have a length greater than 0", w.a.x, w.a.y));
+    for (const Wall& other : scene.walls)
+      if (other.name == w.name) t.error("name", fmt::format("\"{}\" names two walls", w.name));
+    scene.wall_body.push_back(t.text("body", w.name));
+    scene.walls.push_back(w);
+    t.finish();
+  }
+}
+
+void read_stages(ConfigTable& root, Scene& scene) {
+  for (ConfigTable& t : root.tables("stages")) {
+    Stage stage;
+    stage.name = t.text("name", fmt::format("stage {}", scene.stages.size() + 1));
+    stage.duration = t.required_number("duration", Range::positive());
+    if (t.has("velocities"))
+      if (auto v = t.table("velocities")) {
+        for (const std::string& body : v->keys()) {
+          stage.velocity[body] = v->vec2(body, {});
+          if (std::find(scene.wall_body.begin(), scene.wall_body.end(), body) == scene.wall_body.end()) {
+            const std::string near = closest_name(body, scene.wall_body);
+            v->error(body, fmt::format("names the body \"{}\", which no wall belongs to{}", body,
+                                       near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
+          }
+        }
+        v->finish();
+      }
+    scene.stages.push_back(stage);
+    t.finish();
+  }
+}
+
+void read_record(ConfigTable& root, Scene& scene) {
+  if (auto out = root.table("output")) {
+    scene.record.interval = out->number("interval", scene.record.interval, Range::positive());
+    for (std::int64_t id : out->integers("track", {}, Range::non_negative())) {
+      if (std::size_t(id) >= scene.grains.size())
+        out->error("track", fmt::format("names grain {}, but the scene has {} grains (ids 0 to {})", id,
+                                        scene.grains.size(), scene.grains.size() == 0 ? 0 : scene.grains.size() - 1));
+      else
+        scene.record.track.push_back(std::uint32_t(id));
+    }
+    out->finish();
+  }
+}
+
+void check_scene(const Scene& scene, Diagnostics& d) {
+  const std::string file = scene.source.string();
+  // Overlaps among the grains as given: a hash grid over the largest diameter.
+  const Grains& g = scene.grains;
+  double r_max = 0.0;
+  for (double r : g.radius) r_max = std::max(r_max, r);
+  if (g.size() > 0) {
+    const double cell = 2.0 * r_max;
+    std::unordered_multimap<std::int64_t, std::uint32_t> grid;
+    auto key = [&](std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); };
+    std::size_t reported = 0;
+    for (std::uint32_t i = 0; i < g.size(); ++i) {
+      const auto cx = std::int64_t(std::floor(g.pos[i].x / cell)), cy = std::int64_t(std::floor(g.pos[i].y / cell));
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dx = -1; dx <= 1; ++dx) {
+          const auto range = grid.equal_range(key(cx + dx, cy + dy));
+          for (auto it = range.first; it != range.second; ++it) {
+            const std::uint32_t j = it->second;
+            const double ex = g.pos[j].x - g.pos[i].x, ey = g.pos[j].y - g.pos[i].y;
+            const double overlap = g.radius[i] + g.radius[j] - std::sqrt(ex * ex + ey * ey);
+            if (overlap > 1e-9 * (g.radius[i] + g.radius[j]) && reported++ < 10)
+              d.add({file, 0, "grains",
+                     fmt::format("grains {} and {} overlap by {:.3g} m ({:.2g} % of the smaller radius): grains given "
+                                 "by hand must not overlap",
+                                 j, i, overlap, 100.0 * overlap / std::min(g.radius[i], g.radius[j]))});
+          }
+        }
+      grid.emplace(key(cx, cy), i);
+    }
+  }
+  // Every grain material must have a law with every grain material and every wall material.
+  std::vector<bool> grain_material(scene.materials.size(), false), wall_material(scene.materials.size(), false);
+  for (std::uint32_t m : g.material) grain_material[m] = true;
+  for (const Wall& w : scene.walls) wall_material[w.material] = true;
+  for (std::size_t a = 0; a < scene.materials.size(); ++a)
+    for (std::size_t b = a; b < scene.materials.size(); ++b) {
+      const bool needed = (grain_material[a] && (grain_material[b] || wall_material[b])) ||
+                          (grain_material[b] && wall_material[a]);
+      if (needed && !scene.laws.has(a, b))
+        d.add({file, 0, "interactions",
+               fmt::format("no [[interactions]] table gives the contact law between \"{}\" and \"{}\"",
+                           scene.materials[a].name, scene.materials[b].name)});
+    }
+}
+
+}  // namespace shearbox

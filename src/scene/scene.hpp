@@ -1,0 +1,68 @@
+#pragma once
+// A scene: everything the engine needs to run a system (grains, walls, materials and contact
+// laws, step and gravity, stages with wall velocities) and what to record. Built from a TOML file
+// (docs/scene-format.md) by the readers below; scenarios such as the shear box build one too.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "engine/contact_law.hpp"
+#include "engine/grains.hpp"
+#include "engine/walls.hpp"
+#include "engine/world.hpp"
+#include "scene/config_reader.hpp"
+
+namespace shearbox {
+
+struct Material {
+  std::string name;
+  double density = 0.0;  // kg/m^3; grains use it, walls ignore it
+};
+
+struct Stage {
+  std::string name;
+  double duration = 0.0;                 // s
+  std::map<std::string, Vec2> velocity;  // wall body -> velocity during this stage, m/s
+};
+
+struct RecordSettings {
+  double interval = 0.01;                 // s between rows of the time series
+  std::vector<std::uint32_t> track;       // grain ids whose trajectories are written
+};
+
+struct Scene {
+  std::string name;                       // results go to results/<name>/ by default
+  std::filesystem::path source;           // the file it came from
+  std::uint64_t seed = 1;
+  int threads = 0;                        // 0: all cores
+  std::vector<Material> materials;
+  ContactLawTable laws;
+  Grains grains;
+  Walls walls;
+  std::vector<std::string> wall_body;     // per wall: the rigid body it moves with
+  WorldSettings settings;
+  std::vector<Stage> stages;
+  RecordSettings record;
+  toml::table resolved;                   // the configuration as run, defaults filled in
+};
+
+// Readers of the sections shared by every scene. Each reports its problems to the table's
+// diagnostics and leaves a usable (if wrong) value so that reading can go on.
+void read_simulation(ConfigTable& root, Scene& scene);
+void read_materials(ConfigTable& root, Scene& scene);
+// Material index by name, or reports an error at `key` of `table` and returns 0.
+std::uint32_t material_index(const Scene& scene, ConfigTable& table, const std::string& key);
+void read_grains(ConfigTable& root, Scene& scene);
+void read_walls(ConfigTable& root, Scene& scene);
+void read_stages(ConfigTable& root, Scene& scene);
+void read_record(ConfigTable& root, Scene& scene);
+
+// Checks that need the whole scene: overlapping grains given by hand, zero-length walls, bodies
+// that stages name but no wall has.
+void check_scene(const Scene& scene, Diagnostics& diagnostics);
+
+}  // namespace shearbox
