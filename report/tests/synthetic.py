@@ -204,7 +204,7 @@ def _series(p, rng, bed_height_m):
         cx[k:k + 3] = x_fraction * p["width_m"]
     rate = np.where(d <= f, p["crossing_before"], np.where(d <= f + 0.5, p["crossing_after"], 5.0))
     up = rng.poisson(2.0 * row, n_shear)
-    down = up + np.round(rate * row + rng.uniform(-0.3, 0.3, n_shear)).clip(0)
+    down = up + rng.poisson(rate * row)
     # Rows of the consolidation stage: the bed settles, nothing is sheared.
     cols = {}
     t = np.concatenate([np.linspace(1.0 / n_cons, 1.0, n_cons), 1.0 + d])  # 1 mm/s
