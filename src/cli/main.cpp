@@ -1,1 +1,59 @@
-int main() { return 0; }
+// shearbox: 2-D DEM shear tests. `shearbox --help` lists the commands.
+// Exit codes: 0 done; 1 failure of the program or machine; 2 bad input (configuration or command
+// line: nothing was run); 3 a run stopped by a guard (non-finite value, lost grain, ...).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "scene/diagnostics.hpp"
+#include "scenarios/output_dir.hpp"
+
+int main(int argc, char** argv) {
+  using namespace shearbox;
+  CLI::App app{"shearbox: Discrete Element Method shear tests of 2-D grain assemblies"};
+  app.require_subcommand(0, 1);
+  CommandOptions opt;
+
+  CLI::App* run = app.add_subcommand("run", "run a configuration (default: the paper's experiment, configs/paper.toml)");
+  run->add_option("config", opt.config, "configuration file (TOML)");
+  run->add_option("--out", opt.out, "output folder (default: results/<config name>/)");
+  run->add_option("--set", opt.overrides, "override a value: section.key=value (repeatable)");
+  run->add_flag("--force", opt.force, "replace the contents of a non-empty output folder");
+  run->add_option("--threads", opt.threads, "threads to use (0: all cores; results do not depend on it)");
+  run->add_flag("--quiet", opt.quiet, "no progress output");
+  run->add_option("--seeds", opt.seeds, "run N realisations (or a comma-separated list of seeds)");
+
+  CLI::App* check = app.add_subcommand("check", "validate a configuration without running it");
+  check->add_option("config", opt.config, "configuration file (TOML)")->required();
+  check->add_option("--set", opt.overrides, "override a value: section.key=value (repeatable)");
+
+  CLI::App* report = app.add_subcommand("report", "figures and the paper's claims from a run's results");
+  report->add_option("results", opt.out, "results folder of a run")->required();
+  report->add_option("--compare", opt.compare, "other results folders to show beside it");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*check) return command_check(opt);
+    if (*report) return command_report(opt);
+    return command_run(opt);  // `shearbox` alone runs the paper's experiment, like `shearbox run`
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "shearbox: the configuration cannot be used:\n%s", e.what());
+    return 2;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "shearbox: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shearbox: %s\n", e.what());
+    return 1;
+  }
+}

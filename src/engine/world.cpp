@@ -196,7 +196,6 @@ void World::contact_geometry() {
     set_row(r, law, nx, ny, delta, arm_i, arm_j, w_n, w_t, pairs_.xi[k], dt);
     if (!warm || !r.active) r.dash_n = r.dash_t = 0.0;
     r.active = 1;
-    e.elastic += 0.5 * law.kn * delta * delta + 0.5 * law.ks * pairs_.xi[k] * pairs_.xi[k];
   });
 
   // Wall contacts, grain by grain (the list is sorted by grain).
@@ -235,15 +234,8 @@ void World::contact_geometry() {
     wall_at_end_[k] = q.at_end;
   }
   wall_sums.ledger.lost_at_opening += drop_duplicate_wall_ends();
-  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
-    const ContactRow& r = wall_contacts_.row[k];
-    if (!r.active) continue;
-    const ContactLaw& law = laws_.at(r.law);
-    wall_sums.elastic += 0.5 * law.kn * r.delta * r.delta + 0.5 * law.ks * wall_contacts_.xi[k] * wall_contacts_.xi[k];
-  }
   ledger_ += pair_sums.ledger;
   ledger_ += wall_sums.ledger;
-  elastic_energy_ = pair_sums.elastic + wall_sums.elastic;
 }
 
 // Where segments meet (a box corner, a lip on a wall, two boxes' walls in line), a grain near the
@@ -349,11 +341,12 @@ void World::finish_contacts() {
     const double xi_old = set.xi[k];
     double xi = xi_old + dt * u_new.slide;
     if (r.sliding) {
-      // The slider rule: the stretch is reset so that spring plus dashpot equal the cap.
+      // The slider rule: the stretch is reset so that spring plus dashpot equal the cap. While
+      // the slider holds, it sets the force, so the step's tangential loss is all its own. (The
+      // rule can also store energy in the reset spring when the dashpot alone exceeds the cap;
+      // the budget shows that as negative slip rather than hiding it.)
       xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
-      const double dash = dt * law.eta_s * u_new.slide * slide;
-      e.dissipated_tangential += dash;
-      e.dissipated_slip += -dt * ft * slide - dash - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
+      e.dissipated_slip += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
     } else {
       e.dissipated_tangential += -dt * r.dash_t * slide;
     }
@@ -412,6 +405,33 @@ double World::kinetic_energy() const {
     const Velocity& v = grains_.vel[i];
     s.e += 0.5 * (v.vx * v.vx + v.vy * v.vy) / grains_.inv_mass[i] + 0.5 * v.w * v.w / grains_.inv_inertia[i];
   }).e;
+}
+
+double World::elastic_energy() const {
+  struct Sum {
+    double e = 0.0;
+    Sum& operator+=(const Sum& o) { e += o.e; return *this; }
+  };
+  const double pairs = blocked_reduce<Sum>(pairs_.size(), [&](Sum& s, std::size_t k) {
+    const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
+    const ContactLaw& law = laws_.get(grains_.material[i], grains_.material[j]);
+    const double dx = grains_.pos[j].x - grains_.pos[i].x, dy = grains_.pos[j].y - grains_.pos[i].y;
+    const double delta = grains_.radius[i] + grains_.radius[j] - std::sqrt(dx * dx + dy * dy);
+    if (delta > 0.0) s.e += 0.5 * law.kn * delta * delta;
+    if (pairs_.row[k].active) s.e += 0.5 * law.ks * pairs_.xi[k] * pairs_.xi[k];
+  }).e;
+  double walls = 0.0;
+  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+    const std::uint32_t i = wall_contacts_.first[k];
+    const Wall& w = walls_[wall_contacts_.second[k]];
+    const ContactLaw& law = laws_.get(grains_.material[i], w.material);
+    if (!wall_contacts_.row[k].active) continue;  // a wall contact counts only once, as the step found it
+    const double d = std::sqrt(closest_on_segment({grains_.pos[i].x, grains_.pos[i].y}, w.a, w.b).distance2);
+    const double delta = grains_.radius[i] - d;
+    if (delta > 0.0) walls += 0.5 * law.kn * delta * delta;
+    walls += 0.5 * law.ks * wall_contacts_.xi[k] * wall_contacts_.xi[k];
+  }
+  return pairs + walls;
 }
 
 double World::potential_energy() const {

@@ -76,10 +76,11 @@ class World {
   const NeighborList& neighbor_list() const { return neighbors_; }
 
   // State energies, J/m: kinetic (translation + spin), gravitational (relative to y = 0) and
-  // elastic (springs of the current contacts).
+  // elastic (springs at the current positions; a stretch not yet released by an opened contact
+  // still counts until the next step books it as lost).
   double kinetic_energy() const;
   double potential_energy() const;
-  double elastic_energy() const { return elastic_energy_; }
+  double elastic_energy() const;
 
   // Contact point of candidate k (pairs or wall contacts), m.
   Vec2 pair_point(std::size_t k) const;
@@ -115,7 +116,6 @@ class World {
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   EnergyLedger ledger_;
   SolverStats stats_;
-  double elastic_energy_ = 0.0;
   double time_ = 0.0;
   std::uint64_t step_count_ = 0;
   bool force_rebuild_ = true;

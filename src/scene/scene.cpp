@@ -282,13 +282,15 @@ void check_scene(const Scene& scene, Diagnostics& d) {
     }
   }
   // Every grain material must have a law with every grain material and every wall material.
-  std::vector<bool> grain_material(scene.materials.size(), false), wall_material(scene.materials.size(), false);
-  for (std::uint32_t m : g.material) grain_material[m] = true;
+  std::vector<std::size_t> grain_material(scene.materials.size(), 0);
+  std::vector<bool> wall_material(scene.materials.size(), false);
+  for (std::uint32_t m : g.material) ++grain_material[m];
   for (const Wall& w : scene.walls) wall_material[w.material] = true;
   for (std::size_t a = 0; a < scene.materials.size(); ++a)
     for (std::size_t b = a; b < scene.materials.size(); ++b) {
-      const bool needed = (grain_material[a] && (grain_material[b] || wall_material[b])) ||
-                          (grain_material[b] && wall_material[a]);
+      const bool grains_meet = a == b ? grain_material[a] > 1 : grain_material[a] > 0 && grain_material[b] > 0;
+      const bool needed = grains_meet || (grain_material[a] > 0 && wall_material[b]) ||
+                          (grain_material[b] > 0 && wall_material[a]);
       if (needed && !scene.laws.has(a, b))
         d.add({file, 0, "interactions",
                fmt::format("no [[interactions]] table gives the contact law between \"{}\" and \"{}\"",

@@ -1,0 +1,57 @@
+#include "cli/commands.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "engine/stability.hpp"
+#include "scenarios/load.hpp"
+#include "scenarios/output_dir.hpp"
+#include "scenarios/scene_run.hpp"
+#include "scenarios/world_setup.hpp"
+
+#ifndef SHEARBOX_SOURCE_DIR
+#define SHEARBOX_SOURCE_DIR "."
+#endif
+
+namespace shearbox {
+
+std::filesystem::path default_config() {
+  const std::filesystem::path local = "configs/paper.toml";
+  if (std::filesystem::exists(local)) return local;
+  return std::filesystem::path(SHEARBOX_SOURCE_DIR) / "configs" / "paper.toml";
+}
+
+int command_check(const CommandOptions& o) {
+  const Scene scene = load_scene(o.config, o.overrides);
+  const StabilityReport rep = check_time_step(scene);
+  std::printf("%s: valid: %zu grains, %zu walls, %zu stages, dt = %g s\n  %s\n", o.config.string().c_str(),
+              scene.grains.size(), scene.walls.size(), scene.stages.size(), scene.settings.dt, rep.explanation.c_str());
+  return 0;
+}
+
+int command_run(const CommandOptions& o) {
+  const std::filesystem::path config = o.config.empty() ? default_config() : o.config;
+  set_threads(o.threads);
+  const Scene scene = load_scene(config, o.overrides);
+  RunOptions run;
+  run.out = o.out.empty() ? std::filesystem::path("results") / scene.name : o.out;
+  run.force = o.force;
+  run.quiet = o.quiet;
+  const RunResult r = run_scene(scene, run);
+  std::printf("%s: %llu steps of %zu grains in %.2f s (%.3g particle-steps/s)\nresults: %s\n", scene.name.c_str(),
+              static_cast<unsigned long long>(r.steps), scene.grains.size(), r.wall_time_s, r.particle_steps_per_second,
+              r.out.string().c_str());
+  return 0;
+}
+
+int command_report(const CommandOptions& o) {
+  std::string cmd = fmt::format("PYTHONPATH='{}/report' MPLBACKEND=Agg /usr/bin/python3 -m shearbox_report '{}'",
+                                SHEARBOX_SOURCE_DIR, o.out.string());
+  for (const auto& c : o.compare) cmd += fmt::format(" --compare '{}'", c.string());
+  const int status = std::system(cmd.c_str());
+  return status == 0 ? 0 : 1;
+}
+
+}  // namespace shearbox

@@ -1,0 +1,27 @@
+#pragma once
+// The commands of the program, one function each; main() only parses the command line.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace shearbox {
+
+struct CommandOptions {
+  std::filesystem::path config;
+  std::filesystem::path out;
+  std::vector<std::string> overrides;
+  std::vector<std::filesystem::path> compare;
+  std::string seeds;
+  bool force = false;
+  bool quiet = false;
+  int threads = 0;
+};
+
+int command_run(const CommandOptions& options);
+int command_check(const CommandOptions& options);
+int command_report(const CommandOptions& options);
+
+// configs/paper.toml of the source tree, or of the current folder.
+std::filesystem::path default_config();
+
+}  // namespace shearbox

@@ -1,0 +1,81 @@
+#include "scenarios/energy_budget.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shearbox {
+
+EnergyState energy_state(const World& world) {
+  return {world.kinetic_energy(), world.potential_energy(), world.elastic_energy(), world.ledger()};
+}
+
+double EnergyBudget::residual(const EnergyState& a, const EnergyState& b) {
+  const double work = b.ledger.wall_work - a.ledger.wall_work;
+  const double dissipated = b.ledger.dissipated() - a.ledger.dissipated();
+  return (b.mechanical() - a.mechanical()) - work + dissipated;
+}
+
+double EnergyBudget::scale(const EnergyState& a, const EnergyState& b) {
+  return std::max({std::abs(b.ledger.wall_work - a.ledger.wall_work), std::abs(b.ledger.dissipated() - a.ledger.dissipated()),
+                   std::abs(b.kinetic - a.kinetic), std::abs(b.gravitational - a.gravitational),
+                   std::abs(b.elastic - a.elastic)});
+}
+
+void EnergyBudget::begin_stage(const World& world, const std::string& name) {
+  stage_start_ = energy_state(world);
+  stage_name_ = name;
+}
+
+void EnergyBudget::end_stage(const World& world) {
+  const EnergyState now = energy_state(world);
+  const double r = residual(stage_start_, now), s = scale(stage_start_, now);
+  stages_[stage_name_] = {
+      {"wall_work_J_per_m", now.ledger.wall_work - stage_start_.ledger.wall_work},
+      {"dissipated_normal_J_per_m", now.ledger.dissipated_normal - stage_start_.ledger.dissipated_normal},
+      {"dissipated_tangential_J_per_m", now.ledger.dissipated_tangential - stage_start_.ledger.dissipated_tangential},
+      {"dissipated_slip_J_per_m", now.ledger.dissipated_slip - stage_start_.ledger.dissipated_slip},
+      {"lost_at_opening_J_per_m", now.ledger.lost_at_opening - stage_start_.ledger.lost_at_opening},
+      {"kinetic_change_J_per_m", now.kinetic - stage_start_.kinetic},
+      {"gravitational_change_J_per_m", now.gravitational - stage_start_.gravitational},
+      {"elastic_change_J_per_m", now.elastic - stage_start_.elastic},
+      {"residual_J_per_m", r},
+      {"relative_error", s > 0.0 ? std::abs(r) / s : 0.0},
+  };
+}
+
+std::vector<std::string> energy_budget_columns() {
+  return {"time_s",
+          "energy_kinetic_J_per_m",
+          "energy_gravitational_J_per_m",
+          "energy_elastic_J_per_m",
+          "energy_wall_work_J_per_m",
+          "energy_dissipated_normal_J_per_m",
+          "energy_dissipated_tangential_J_per_m",
+          "energy_dissipated_slip_J_per_m",
+          "energy_lost_at_opening_J_per_m",
+          "energy_residual_J_per_m"};
+}
+
+std::vector<CsvValue> EnergyBudget::row(const World& world) const {
+  const EnergyState s = energy_state(world);
+  return {world.time(), s.kinetic, s.gravitational, s.elastic, s.ledger.wall_work, s.ledger.dissipated_normal,
+          s.ledger.dissipated_tangential, s.ledger.dissipated_slip, s.ledger.lost_at_opening, residual(start_, s)};
+}
+
+nlohmann::json EnergyBudget::summary(const World& world) const {
+  const EnergyState now = energy_state(world);
+  const double r = residual(start_, now), s = scale(start_, now);
+  nlohmann::json out = stages_;
+  out["total"] = {{"residual_J_per_m", r}, {"relative_error", s > 0.0 ? std::abs(r) / s : 0.0}};
+  return out;
+}
+
+nlohmann::json solver_summary(const World& world) {
+  const SolverStats& s = world.solver_stats();
+  return {{"sweeps_per_step", s.steps ? double(s.sweeps) / double(s.steps) : 0.0},
+          {"max_sweeps_used", s.max_sweeps_used},
+          {"unconverged_steps", s.unconverged_steps},
+          {"neighbor_rebuilds", world.neighbor_list().rebuilds()}};
+}
+
+}  // namespace shearbox

@@ -1,0 +1,18 @@
+#pragma once
+// Reading any configuration: a general scene, or a scenario (the shear box) that builds its
+// scene from a few dimensions. Every problem is collected and thrown together as a ConfigError.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+
+namespace shearbox {
+
+// Reads a general scene (docs/scene-format.md).
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+// True when the file describes the shear-box scenario (it has a [shear_box] table).
+bool is_shear_box_config(const std::filesystem::path& file);
+
+}  // namespace shearbox

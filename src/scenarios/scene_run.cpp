@@ -1,0 +1,122 @@
+#include "scenarios/scene_run.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+#include "output/json_file.hpp"
+#include "scenarios/energy_budget.hpp"
+#include "scenarios/output_dir.hpp"
+#include "scenarios/progress.hpp"
+#include "scenarios/world_setup.hpp"
+
+namespace shearbox {
+
+void write_resolved_config(const Scene& scene, const std::filesystem::path& dir) {
+  std::ostringstream text;
+  text << "# The configuration as run (" << scene.source.string() << "), every default filled in.\n" << scene.resolved << "\n";
+  write_file_atomically(dir / "config.toml", text.str());
+}
+
+RunResult run_scene(const Scene& scene, const RunOptions& options) {
+  const StabilityReport stability = check_time_step(scene);
+  prepare_output_dir(options.out, options.force);
+  write_resolved_config(scene, options.out);
+  World world = make_world(scene);
+
+  std::vector<std::string> wall_columns{"time_s", "stage"};
+  for (const Wall& w : scene.walls)
+    for (const char* c : {"fx_N_per_m", "fy_N_per_m", "dx_m", "dy_m"}) wall_columns.push_back(w.name + "_" + c);
+  CsvWriter walls_csv(options.out / "walls.csv", wall_columns);
+  CsvWriter energy_csv(options.out / "energy.csv", energy_budget_columns());
+  std::optional<CsvWriter> tracks;
+  if (!scene.record.track.empty())
+    tracks.emplace(options.out / "trajectories.csv",
+                   std::vector<std::string>{"time_s", "id", "x_m", "y_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s", "angle_rad"});
+
+  const double dt = scene.settings.dt;
+  const auto record_every = std::max<std::uint64_t>(1, std::uint64_t(std::llround(scene.record.interval / dt)));
+  std::uint64_t total_steps = 0;
+  double total_time = 0.0;
+  for (const Stage& s : scene.stages) {
+    total_steps += stage_steps(s, dt);
+    total_time += s.duration;
+  }
+  Progress progress(total_time, total_steps, options.quiet);
+  EnergyBudget budget(world);
+  std::vector<Vec2> force_sum(scene.walls.size());
+  std::uint64_t in_interval = 0;
+
+  auto record = [&](const std::string& stage) {
+    std::vector<CsvValue> row{world.time(), stage};
+    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+      const double n = in_interval ? double(in_interval) : 1.0;
+      const Wall& wall = world.walls()[w];
+      row.insert(row.end(), {force_sum[w].x / n, force_sum[w].y / n, wall.displacement.x, wall.displacement.y});
+      force_sum[w] = {};
+    }
+    walls_csv.row(row);
+    energy_csv.row(budget.row(world));
+    if (tracks) {
+      const Grains& g = world.grains();
+      for (std::size_t i = 0; i < g.size(); ++i)
+        if (std::find(scene.record.track.begin(), scene.record.track.end(), g.id[i]) != scene.record.track.end())
+          tracks->row({world.time(), std::int64_t(g.id[i]), g.pos[i].x, g.pos[i].y, g.vel[i].vx, g.vel[i].vy, g.vel[i].w,
+                       g.angle[i]});
+    }
+    in_interval = 0;
+  };
+
+  record(scene.stages.empty() ? "start" : scene.stages.front().name);
+  std::uint64_t step = 0;
+  for (const Stage& stage : scene.stages) {
+    apply_stage(world, scene, stage);
+    budget.begin_stage(world, stage.name);
+    const std::uint64_t n = stage_steps(stage, dt);
+    for (std::uint64_t k = 0; k < n; ++k) {
+      world.step();
+      ++step;
+      ++in_interval;
+      for (std::size_t w = 0; w < scene.walls.size(); ++w) force_sum[w] = force_sum[w] + world.walls()[w].force;
+      if (step % record_every == 0) record(stage.name);
+      progress.update(stage.name, world.time(), step);
+    }
+    budget.end_stage(world);
+  }
+  if (in_interval > 0) record(scene.stages.empty() ? "end" : scene.stages.back().name);
+  progress.finish();
+
+  RunResult result;
+  result.out = options.out;
+  result.steps = step;
+  result.wall_time_s = progress.elapsed_s();
+  result.particle_steps_per_second = result.wall_time_s > 0 ? double(step) * double(world.grains().size()) / result.wall_time_s : 0.0;
+  nlohmann::json summary{
+      {"config", scene.name},
+      {"source", scene.source.string()},
+      {"grains", world.grains().size()},
+      {"walls", [&] {
+         nlohmann::json walls = nlohmann::json::array();
+         for (std::size_t w = 0; w < scene.walls.size(); ++w)
+           walls.push_back({{"name", scene.walls[w].name}, {"index", w}, {"body", scene.wall_body[w]}});
+         return walls;
+       }()},
+      {"dt_s", dt},
+      {"steps", step},
+      {"simulated_time_s", world.time()},
+      {"stability", {{"omega_max_rad_per_s", stability.omega_max}, {"damping_rate_max_per_s", stability.damping_rate_max},
+                     {"dt_limit_s", stability.dt_limit}, {"max_contacts", stability.max_contacts}}},
+      {"solver", solver_summary(world)},
+      {"energy_budget", budget.summary(world)},
+      {"wall_time_s", result.wall_time_s},
+      {"particle_steps_per_second", result.particle_steps_per_second},
+  };
+  write_json_atomically(options.out / "summary.json", summary);
+  return result;
+}
+
+}  // namespace shearbox

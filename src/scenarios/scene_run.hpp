@@ -1,0 +1,29 @@
+#pragma once
+// Runs a general scene (any grains and walls, stage by stage) and records what it asks for:
+// walls.csv (every wall's force), trajectories.csv (the tracked grains), energy.csv (the energy
+// budget) and summary.json.
+#include <filesystem>
+
+#include "scene/scene.hpp"
+
+namespace shearbox {
+
+struct RunOptions {
+  std::filesystem::path out;
+  bool force = false;  // replace a non-empty output folder
+  bool quiet = false;  // no progress output
+};
+
+struct RunResult {
+  std::filesystem::path out;
+  std::uint64_t steps = 0;
+  double wall_time_s = 0.0;
+  double particle_steps_per_second = 0.0;
+};
+
+RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+// The resolved configuration, as run, beside the results.
+void write_resolved_config(const Scene& scene, const std::filesystem::path& dir);
+
+}  // namespace shearbox

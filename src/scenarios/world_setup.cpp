@@ -1,0 +1,39 @@
+#include "scenarios/world_setup.hpp"
+
+#include <cmath>
+#include <omp.h>
+
+namespace shearbox {
+
+StabilityReport check_time_step(const Scene& scene) {
+  const StabilityReport rep = stability_limits(scene.grains, scene.walls, scene.laws, scene.settings);
+  if (!rep.stable) {
+    Diagnostics d;
+    d.add({scene.source.string(), 0, "simulation.time_step",
+           "is beyond the stability limit of the integrator: " + rep.explanation});
+    throw ConfigError(d);
+  }
+  return rep;
+}
+
+World make_world(const Scene& scene) {
+  check_time_step(scene);
+  return World(scene.grains, scene.walls, scene.laws, scene.settings);
+}
+
+void apply_stage(World& world, const Scene& scene, const Stage& stage) {
+  for (std::size_t w = 0; w < world.walls().size(); ++w) {
+    const auto it = stage.velocity.find(scene.wall_body[w]);
+    world.walls()[w].velocity = it != stage.velocity.end() ? it->second : scene.walls[w].velocity;
+  }
+}
+
+std::uint64_t stage_steps(const Stage& stage, double dt) {
+  return std::uint64_t(std::llround(stage.duration / dt));
+}
+
+void set_threads(int threads) {
+  if (threads > 0) omp_set_num_threads(threads);
+}
+
+}  // namespace shearbox

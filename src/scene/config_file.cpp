@@ -1,0 +1,68 @@
+#include "scene/config_file.hpp"
+
+#include <fmt/format.h>
+
+namespace shearbox {
+
+toml::table parse_config_file(const std::filesystem::path& file) {
+  Diagnostics d;
+  if (!std::filesystem::exists(file)) {
+    d.add({file.string(), 0, "", "no such file"});
+    throw ConfigError(d);
+  }
+  try {
+    return toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    d.add({file.string(), e.source().begin.line, "", fmt::format("not valid TOML: {}", e.description())});
+    throw ConfigError(d);
+  }
+}
+
+void apply_override(toml::table& root, const std::string& assignment, Diagnostics& d) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    d.add({"--set", 0, assignment, "must have the form section.key=value"});
+    return;
+  }
+  const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + text);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"value", text}};  // a bare word: a string
+  }
+  // Walk to the parent, creating tables as needed.
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  toml::node* node = &root;
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    if (auto* t = node->as_table()) {
+      if (!t->contains(parts[k])) t->insert(parts[k], toml::table{});
+      node = t->get(parts[k]);
+    } else if (auto* a = node->as_array()) {
+      char* end = nullptr;
+      const long index = std::strtol(parts[k].c_str(), &end, 10);
+      if (*end != '\0' || index < 0 || std::size_t(index) >= a->size()) {
+        d.add({"--set", 0, path, fmt::format("'{}' must be an index from 0 to {}", parts[k], a->size() - 1)});
+        return;
+      }
+      node = a->get(std::size_t(index));
+    } else {
+      d.add({"--set", 0, path, fmt::format("'{}' is a value, not a table", parts[k])});
+      return;
+    }
+  }
+  auto* parent = node->as_table();
+  if (!parent) {
+    d.add({"--set", 0, path, "does not name a key of a table"});
+    return;
+  }
+  parent->insert_or_assign(parts.back(), *parsed.get("value"));
+}
+
+}  // namespace shearbox
