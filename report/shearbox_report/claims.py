@@ -66,6 +66,14 @@ def surface_test(x0, h0, x4, h4, radius_m):
     return measured, threshold, drop_left >= radius_m and rise_right >= radius_m
 
 
+def _columns_in_upper_box(surface, geometry):
+    """Columns whose centre lies between the upper box's walls and that have a surface (the
+    walls the claim speaks of are the upper box's, which do not move)."""
+    x, h = surface["x_m"], surface["surface_y_m"]
+    keep = np.isfinite(x) & np.isfinite(h) & (x >= geometry.left_x_m) & (x <= geometry.right_x_m)
+    return x[keep], h[keep]
+
+
 def claim1(run):
     first, end = snapshots.nearest(run, 0.0), snapshots.last(run)
     s0 = run.surface(first) if first is not None else None
@@ -73,8 +81,12 @@ def claim1(run):
     radius = run.geometry.radius_m
     if s0 is None or s4 is None or len(s0["x_m"]) < 2 * SURFACE_COLUMNS:
         return result(1, {}, {"radius_m": radius}, False, "no surface at 0 mm or at the end")
-    measured, threshold, holds = surface_test(s0["x_m"], s0["surface_y_m"], s4["x_m"],
-                                              s4["surface_y_m"], radius)
+    g = run.geometry
+    x0, h0 = _columns_in_upper_box(s0, g)
+    x4, h4 = _columns_in_upper_box(s4, g)
+    if min(len(x0), len(x4)) < 2 * SURFACE_COLUMNS:
+        return result(1, {}, {"radius_m": radius}, False, "too few surface columns in the box")
+    measured, threshold, holds = surface_test(x0, h0, x4, h4, radius)
     measured["snapshot_0mm"] = first
     measured["snapshot_end"] = end
     measured["end_displacement_mm"] = snapshots.displacement_of(run, end)

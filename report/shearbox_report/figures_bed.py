@@ -47,6 +47,15 @@ def frame(ax, geometry, top_mm=None, title=""):
     ax.set_title(title)
 
 
+def bed_figure(geometry, top_mm, cols=1, width_in=12.0):
+    """A figure of `cols` bed panels side by side, as tall as the panels' aspect needs (equal
+    axes would otherwise leave bands of white above and below)."""
+    span_x = geometry.width_m * MM + 2 * LIP_MM + 6
+    panel = width_in / cols
+    height = max(3.0, panel * (top_mm + 2) / span_x + 1.3)
+    return style.new_figure(width_in, height, 1, cols)
+
+
 def bed_top_mm(grains):
     return float(np.max(grains["y_m"] + grains["radius_m"]) * MM)
 
@@ -105,7 +114,9 @@ def fig4(run):
     s = snapshots.displacement_of(run, index)
     fig, axes = style.new_figure(12, 5, 1, 2, gridspec_kw={"width_ratios": [3, 2]})
     cf = run.summary.get("critical_failure", {})
-    centre = (cf.get("x_m", run.geometry.left_x_m) * MM, cf.get("y_m", run.geometry.shear_plane_y_m) * MM)
+    x = cf.get("x_m") if isinstance(cf.get("x_m"), (int, float)) else run.geometry.left_x_m
+    y = cf.get("y_m") if isinstance(cf.get("y_m"), (int, float)) else run.geometry.shear_plane_y_m
+    centre = (x * MM, y * MM)
     speed = np.hypot(grains["vx_m_per_s"], grains["vy_m_per_s"])
     for k, ax in enumerate(axes.flat):
         draw_disks(ax, grains, style.DISK_GREY, alpha=0.6)
@@ -159,7 +170,7 @@ def fig5(run):
     f, before, _ = failure_snapshots(run)
     grains, contacts = run.grains(before), run.contacts(before)
     s = snapshots.displacement_of(run, before)
-    fig, axes = style.new_figure(10, 6)
+    fig, axes = bed_figure(run.geometry, bed_top_mm(grains) + 4, 1, 10)
     ax = axes[0, 0]
     draw_disks(ax, grains, style.DISK_GREY, alpha=0.35)
     segments, forces = contact_segments(grains, contacts)
@@ -177,7 +188,7 @@ def fig5(run):
 def fig6(run):
     """The contact network just before and just after the critical failure."""
     f, before, after = failure_snapshots(run)
-    fig, axes = style.new_figure(12, 5, 1, 2)
+    fig, axes = bed_figure(run.geometry, bed_top_mm(run.grains(before)) + 4, 2)
     for ax, index, name in ((axes[0, 0], before, "(a) before"), (axes[0, 1], after, "(b) after")):
         if index is None:
             ax.set_axis_off()
@@ -185,7 +196,7 @@ def fig6(run):
         grains, contacts = run.grains(index), run.contacts(index)
         s = snapshots.displacement_of(run, index)
         segments, _ = contact_segments(grains, contacts)
-        ax.add_collection(LineCollection(segments, linewidths=0.6, colors="#1a1a1a"))
+        ax.add_collection(LineCollection(segments, linewidths=0.4, colors="#1a1a1a"))
         draw_box(ax, run.geometry, s)
         frame(ax, run.geometry, bed_top_mm(grains) + 4,
               "%s: %.3f mm, %d contacts" % (name, s, len(segments)))
@@ -222,7 +233,7 @@ def displacement_loci(run, max_paths=400):
     order = snapshots.in_time_order(run)
     frames = [run.grains(index) for index in order]
     frames = [g for g in frames if g is not None]
-    fig, axes = style.new_figure(10, 5.5)
+    fig, axes = style.new_figure(12, 6)
     ax = axes[0, 0]
     if len(frames) < 2:
         ax.set_title("Displacement loci: fewer than two snapshots")

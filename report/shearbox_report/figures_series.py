@@ -70,6 +70,10 @@ def fig8(sets):
                                      style.COLOURS["upper"], ls, "upper sum" + suffix(rs, sets)))
             handles.append(plot_band(twin, rs.column_band(column), colour, ls,
                                      name + suffix(rs, sets)))
+            if column == "porosity_upper" and k == 0:
+                # DESIGN.md section 3: the window following the surface is shown beside it.
+                handles.append(plot_band(twin, rs.column_band("porosity_upper_moving"), "#82e0aa",
+                                         ls, "upper-box porosity (moving window)"))
             mark_failure(ax, rs, ls)
         f = claims.failure_mm(sets[0].first)
         ax.axvspan(max(f - claims.INTERLOCK_WINDOW_MM, 0), f, color="#f5b041", alpha=0.15, lw=0)
