@@ -9,6 +9,7 @@
 #include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/scene_run.hpp"
+#include "scenarios/shear_box_run.hpp"
 #include "scenarios/world_setup.hpp"
 
 #ifndef SHEARBOX_SOURCE_DIR
@@ -24,7 +25,8 @@ std::filesystem::path default_config() {
 }
 
 int command_check(const CommandOptions& o) {
-  const Scene scene = load_scene(o.config, o.overrides);
+  const Scene scene = is_shear_box_config(o.config) ? load_shear_box(o.config, o.overrides).scene
+                                                    : load_scene(o.config, o.overrides);
   const StabilityReport rep = check_time_step(scene);
   std::printf("%s: valid: %zu grains, %zu walls, %zu stages, dt = %g s\n  %s\n", o.config.string().c_str(),
               scene.grains.size(), scene.walls.size(), scene.stages.size(), scene.settings.dt, rep.explanation.c_str());
@@ -34,12 +36,14 @@ int command_check(const CommandOptions& o) {
 int command_run(const CommandOptions& o) {
   const std::filesystem::path config = o.config.empty() ? default_config() : o.config;
   set_threads(o.threads);
-  const Scene scene = load_scene(config, o.overrides);
+  const bool shear_box = is_shear_box_config(config);
+  const ShearBoxScene box = shear_box ? load_shear_box(config, o.overrides) : ShearBoxScene{};
+  const Scene scene = shear_box ? box.scene : load_scene(config, o.overrides);
   RunOptions run;
   run.out = o.out.empty() ? std::filesystem::path("results") / scene.name : o.out;
   run.force = o.force;
   run.quiet = o.quiet;
-  const RunResult r = run_scene(scene, run);
+  const RunResult r = shear_box ? run_shear_box(box, run) : run_scene(scene, run);
   std::printf("%s: %llu steps of %zu grains in %.2f s (%.3g particle-steps/s)\nresults: %s\n", scene.name.c_str(),
               static_cast<unsigned long long>(r.steps), scene.grains.size(), r.wall_time_s, r.particle_steps_per_second,
               r.out.string().c_str());

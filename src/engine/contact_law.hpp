@@ -27,7 +27,8 @@ inline double critical_damping(double k, double m_eff) {
 // Material index pairs -> law; symmetric. Materials are shared by grains and walls.
 class ContactLawTable {
  public:
-  explicit ContactLawTable(std::size_t materials = 0)
+  ContactLawTable() : ContactLawTable(0) {}
+  explicit ContactLawTable(std::size_t materials)
       : n_(materials), laws_(materials * materials), set_(materials * materials, false) {}
   std::size_t materials() const { return n_; }
   void set(std::size_t a, std::size_t b, const ContactLaw& law) {

@@ -1,0 +1,38 @@
+#pragma once
+// Finds the critical failure while the run goes on (DESIGN.md section 3): the largest drop of the
+// upper-box contact-force sum within `window` of shear, taken at the peak before it. It keeps
+// copies of the recent states (a ring buffer over window + halfwidth of shear) so that the dense
+// snapshots from f - halfwidth to f + halfwidth exist for whichever peak wins in the end.
+#include <deque>
+#include <map>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "measure/critical_failure.hpp"
+
+namespace shearbox {
+
+class FailureTracker {
+ public:
+  FailureTracker(double window, double halfwidth, double spacing)
+      : window_(window), halfwidth_(halfwidth), spacing_(spacing) {}
+
+  // One row of the shear stage: displacement (m), the upper sum, and the state at that moment.
+  void add(double displacement, double upper_sum, const World& world);
+
+  bool found() const { return best_.peak_index < x_.size() && best_.drop > 0.0; }
+  const Drop& best() const { return best_; }
+  double displacement() const { return found() ? x_[best_.peak_index] : 0.0; }
+  // The kept states around the best peak, by displacement (m).
+  const std::map<double, World>& dense_states() const { return dense_; }
+
+ private:
+  double window_, halfwidth_, spacing_;
+  std::vector<double> x_, y_;
+  Drop best_{};
+  std::deque<std::pair<double, World>> recent_;
+  std::map<double, World> dense_;
+  double last_kept_ = -1.0;
+};
+
+}  // namespace shearbox

@@ -1,0 +1,216 @@
+#include "scenarios/shear_box_probes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "measure/free_surface.hpp"
+#include "measure/love_weber.hpp"
+#include "measure/porosity.hpp"
+#include "measure/velocity_profile.hpp"
+
+namespace shearbox {
+
+std::vector<std::pair<double, double>> surface_profile(const World& world, const ShearBoxSpec& spec) {
+  std::vector<std::pair<double, double>> out;
+  for (const SurfacePoint& p : free_surface(world, 0.0, spec.width, spec.diameter()))
+    if (std::isfinite(p.y)) out.emplace_back(p.x, p.y);
+  return out;
+}
+
+ShearBoxProbes::ShearBoxProbes(const ShearBoxSpec& spec, const ShearBoxWalls& walls, const World& world)
+    : spec_(spec), walls_(walls), budget_(world) {
+  for (const Wall& w : world.walls()) wall_names_.push_back(w.name);
+  interval_.wall_force.assign(world.walls().size(), {});
+  upper_.assign(world.grains().size(), 0);
+  const Grains& g = world.grains();
+  for (std::size_t i = 0; i < g.size(); ++i) upper_[g.id[i]] = g.pos[i].y > spec_.shear_plane;
+  interval_.momentum_start = upper_momentum(world);
+  budget_.begin_stage(world, "consolidation");
+}
+
+std::vector<std::string> ShearBoxProbes::columns() const {
+  std::vector<std::string> c{"time_s", "stage", "shear_displacement_mm", "shear_force_N_per_m",
+                             "contact_force_sum_upper_N_per_m", "contact_force_sum_lower_N_per_m", "contacts_upper",
+                             "contacts_lower"};
+  for (const std::string& w : wall_names_)
+    for (const char* s : {"_fx_N_per_m", "_fy_N_per_m", "_contacts"}) c.push_back("wall_" + w + s);
+  for (const char* s : {"porosity_upper", "porosity_upper_moving", "porosity_lower", "kinetic_energy_J_per_m",
+                        "balance_plane_fx_N_per_m", "balance_left_wall_fx_N_per_m", "balance_right_wall_fx_N_per_m",
+                        "balance_lips_fx_N_per_m", "balance_flux_fx_N_per_m", "balance_momentum_rate_fx_N_per_m",
+                        "balance_residual_fx_N_per_m", "stress_xx_Pa", "stress_xy_Pa", "stress_yx_Pa", "stress_yy_Pa",
+                        "fabric_xx", "fabric_xy", "fabric_yy"})
+    c.push_back(s);
+  const std::vector<std::string> energy = energy_budget_columns();
+  c.insert(c.end(), energy.begin() + 1, energy.end());  // without its time_s
+  for (const char* s : {"inertial_number", "shear_zone_width_m", "fast_speed_p95_m_per_s", "fast_centroid_x_m",
+                        "fast_centroid_y_m", "crossed_down", "crossed_up"})
+    c.push_back(s);
+  return c;
+}
+
+double ShearBoxProbes::upper_momentum(const World& world) const {
+  const Grains& g = world.grains();
+  double p = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (upper_[g.id[i]]) p += g.vel[i].vx / g.inv_mass[i];
+  return p;
+}
+
+void ShearBoxProbes::begin_shear(const World& world) {
+  budget_.end_stage(world);
+  budget_.begin_stage(world, "shear");
+  shearing_ = true;
+  const double d = spec_.diameter();
+  double lowest = spec_.height;
+  for (const SurfacePoint& p : free_surface(world, 0.0, spec_.width, d))
+    if (std::isfinite(p.y) && p.x > 2.0 * d && p.x < spec_.width - 2.0 * d) lowest = std::min(lowest, p.y);
+  upper_window_ = {2.0 * d, spec_.shear_plane, spec_.width - 2.0 * d, std::max(spec_.shear_plane, lowest - 2.0 * d)};
+}
+
+void ShearBoxProbes::after_step(const World& world) {
+  Interval& in = interval_;
+  ++in.steps;
+  const Walls& walls = world.walls();
+  in.shear_force += spec_.direction > 0 ? walls[walls_.upper_right].force.x : -walls[walls_.upper_left].force.x;
+  for (std::size_t w = 0; w < walls.size(); ++w) in.wall_force[w] = in.wall_force[w] + walls[w].force;
+  in.kinetic += world.kinetic_energy();
+
+  const Grains& g = world.grains();
+  const ContactSet& pairs = world.pairs();
+  const double plane = spec_.shear_plane;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!pairs.row[k].active) continue;
+    const double f = std::hypot(pairs.fn[k], pairs.ft[k]);
+    (world.pair_point(k).y > plane ? in.sum_upper : in.sum_lower) += f;
+    // The upper bed's momentum balance: membership as the step began (the forces' step).
+    const bool up_i = upper_[g.id[pairs.first[k]]], up_j = upper_[g.id[pairs.second[k]]];
+    if (up_i != up_j) in.plane += (up_i ? 1.0 : -1.0) * world.pair_force(k).x;
+  }
+  const ContactSet& wc = world.wall_contacts();
+  for (std::size_t k = 0; k < wc.size(); ++k) {
+    if (!wc.row[k].active || !upper_[g.id[wc.first[k]]]) continue;
+    const double fx = world.wall_contact_force(k).x;
+    const std::size_t w = wc.second[k];
+    if (w == walls_.upper_left) in.left += fx;
+    else if (w == walls_.upper_right) in.right += fx;
+    else in.lips += fx;
+  }
+  // Grains crossing the plane carry their momentum across it.
+  const double dt = world.dt();
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const bool now = g.pos[i].y > plane;
+    std::uint8_t& was = upper_[g.id[i]];
+    if (now == bool(was)) continue;
+    in.flux += (now ? 1.0 : -1.0) * g.vel[i].vx / g.inv_mass[i] / dt;
+    (now ? in.crossed_up : in.crossed_down) += 1;
+    was = now;
+  }
+  if (world.step_count() % spec_.fast_sample_every == 0) sample_fast_grains(world);
+}
+
+void ShearBoxProbes::sample_fast_grains(const World& world) {
+  const Grains& g = world.grains();
+  std::vector<std::pair<double, std::size_t>> speed;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (g.pos[i].y > spec_.shear_plane && g.pos[i].x > 0.0 && g.pos[i].x < spec_.width)
+      speed.emplace_back(std::hypot(g.vel[i].vx, g.vel[i].vy), i);
+  if (speed.size() < 20) return;
+  const std::size_t top = std::max<std::size_t>(1, speed.size() / 20);  // the fastest 5 %
+  std::nth_element(speed.begin(), speed.end() - std::ptrdiff_t(top), speed.end());
+  const double p95 = (speed.end() - std::ptrdiff_t(top))->first;
+  if (p95 <= interval_.fast_p95) return;
+  interval_.fast_p95 = p95;
+  Vec2 c{};
+  for (auto it = speed.end() - std::ptrdiff_t(top); it != speed.end(); ++it)
+    c = c + Vec2{g.pos[it->second].x / double(top), g.pos[it->second].y / double(top)};
+  interval_.fast_centroid = c;
+}
+
+double ShearBoxProbes::inertial_number(const World& world, double& zone_width) const {
+  zone_width = 0.0;
+  if (!shearing_) return 0.0;
+  // Mean vx in bands one diameter high over the middle of the box (2 d from the walls), from the
+  // floor to the top of the upper window; the zone is where vx goes from 10 % to 90 % of the
+  // box's speed. The pressure at the plane is the upper bed's weight over the width.
+  const double d = spec_.diameter(), v = spec_.direction * spec_.shear_speed;
+  const auto profile = velocity_profile(world.grains(), 2.0 * d, spec_.width - 2.0 * d, 0.0, upper_window_.y1, d);
+  zone_width = std::max(shear_zone_width(profile, v, 0.0), d);
+  const Grains& g = world.grains();
+  double weight = 0.0, mass = 0.0, area = 0.0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    mass += 1.0 / g.inv_mass[i];
+    area += std::numbers::pi * g.radius[i] * g.radius[i];
+    if (g.pos[i].y > spec_.shear_plane) weight += std::abs(world.settings().gravity.y) / g.inv_mass[i];
+  }
+  const double pressure = weight / spec_.width, density = mass / area;
+  if (pressure <= 0.0) return 0.0;
+  return std::abs(v) / zone_width * d * std::sqrt(density / pressure);
+}
+
+std::vector<CsvValue> ShearBoxProbes::row(const World& world, const std::string& stage, double shear_displacement) {
+  Interval& in = interval_;
+  const double n = in.steps ? double(in.steps) : 1.0;
+  const double elapsed = world.time() - interval_start_time_;
+  const double momentum_now = upper_momentum(world);
+  const double rate = elapsed > 0.0 ? (momentum_now - in.momentum_start) / elapsed : 0.0;
+  const double plane = in.plane / n, left = in.left / n, right = in.right / n, lips = in.lips / n, flux = in.flux / n;
+  const double residual = rate - (plane + left + right + lips + flux);
+  if (shearing_) {
+    balance_abs_residual_ += std::abs(residual);
+    balance_abs_terms_ += std::abs(plane) + std::abs(left) + std::abs(right) + std::abs(lips) + std::abs(flux) + std::abs(rate);
+  }
+
+  const Grains& g = world.grains();
+  const ContactSet& pairs = world.pairs();
+  std::int64_t contacts_upper = 0, contacts_lower = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (pairs.row[k].active) ++(world.pair_point(k).y > spec_.shear_plane ? contacts_upper : contacts_lower);
+  std::vector<std::int64_t> wall_contacts(world.walls().size(), 0);
+  for (std::size_t k = 0; k < world.wall_contacts().size(); ++k)
+    if (world.wall_contacts().row[k].active) ++wall_contacts[world.wall_contacts().second[k]];
+
+  const double d = spec_.diameter();
+  const Wall& lower_left = world.walls()[walls_.lower_left];
+  const Wall& lower_right = world.walls()[walls_.lower_right];
+  const Rect lower_window{lower_left.a.x + 2.0 * d, 2.0 * d, lower_right.a.x - 2.0 * d, spec_.shear_plane};
+  double porosity_upper = 0.0, porosity_moving = 0.0;
+  Tensor2 stress{}, fab{};
+  if (shearing_ && upper_window_.y1 > upper_window_.y0) {
+    porosity_upper = porosity(g, upper_window_);
+    stress = love_weber_stress(world, upper_window_);
+    fab = fabric(world, upper_window_);
+    double lowest = spec_.height;
+    for (const SurfacePoint& p : free_surface(world, 0.0, spec_.width, d))
+      if (std::isfinite(p.y) && p.x > 2.0 * d && p.x < spec_.width - 2.0 * d) lowest = std::min(lowest, p.y);
+    const Rect moving{upper_window_.x0, spec_.shear_plane, upper_window_.x1, std::max(spec_.shear_plane + d, lowest - 2.0 * d)};
+    porosity_moving = porosity(g, moving);
+  }
+  double zone_width = 0.0;
+  const double inertial = inertial_number(world, zone_width);
+
+  std::vector<CsvValue> r{world.time(), stage, shear_displacement * 1e3, in.shear_force / n, in.sum_upper / n, in.sum_lower / n,
+                          contacts_upper, contacts_lower};
+  for (std::size_t w = 0; w < world.walls().size(); ++w) {
+    r.emplace_back(in.wall_force[w].x / n);
+    r.emplace_back(in.wall_force[w].y / n);
+    r.emplace_back(wall_contacts[w]);
+  }
+  for (double v : {porosity_upper, porosity_moving, porosity(g, lower_window), in.kinetic / n, plane, left, right, lips, flux,
+                   rate, residual, stress.xx, stress.xy, stress.yx, stress.yy, fab.xx, fab.xy, fab.yy})
+    r.emplace_back(v);
+  const std::vector<CsvValue> energy = budget_.row(world);
+  r.insert(r.end(), energy.begin() + 1, energy.end());
+  for (double v : {inertial, zone_width, in.fast_p95, in.fast_centroid.x, in.fast_centroid.y}) r.emplace_back(v);
+  r.emplace_back(in.crossed_down);
+  r.emplace_back(in.crossed_up);
+
+  last_upper_sum_ = in.sum_upper / n;
+  last_fast_centroid_ = in.fast_centroid;
+  interval_ = Interval{};
+  interval_.wall_force.assign(world.walls().size(), {});
+  interval_.momentum_start = momentum_now;
+  interval_start_time_ = world.time();
+  return r;
+}
+
+}  // namespace shearbox

@@ -1,0 +1,69 @@
+#pragma once
+// The measurements of a shear-box run (DESIGN.md section 3, names of docs/outputs.md): sums over
+// every step of a recording interval, and the state at its end, as one row of timeseries.csv.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "measure/window.hpp"
+#include "output/csv_writer.hpp"
+#include "scenarios/energy_budget.hpp"
+#include "scenarios/shear_box.hpp"
+
+namespace shearbox {
+
+class ShearBoxProbes {
+ public:
+  ShearBoxProbes(const ShearBoxSpec& spec, const ShearBoxWalls& walls, const World& world);
+
+  std::vector<std::string> columns() const;
+  // Fixes the upper porosity window from the free surface at the start of shear.
+  void begin_shear(const World& world);
+  void after_step(const World& world);
+  // The row of the interval that ends now; starts the next interval.
+  std::vector<CsvValue> row(const World& world, const std::string& stage, double shear_displacement);
+
+  // Of the last row: what the critical-failure search follows, and where the fast grains were.
+  double last_upper_sum() const { return last_upper_sum_; }
+  Vec2 last_fast_centroid() const { return last_fast_centroid_; }
+  double upper_window_top() const { return upper_window_.y1; }
+  // Accumulated over the shear stage: sum of |residual| and of |terms| of the momentum balance.
+  double balance_residual_sum() const { return balance_abs_residual_; }
+  double balance_term_sum() const { return balance_abs_terms_; }
+  const Rect& upper_window() const { return upper_window_; }
+  EnergyBudget& budget() { return budget_; }
+
+ private:
+  struct Interval {
+    std::uint64_t steps = 0;
+    double shear_force = 0.0, sum_upper = 0.0, sum_lower = 0.0, kinetic = 0.0;
+    double plane = 0.0, left = 0.0, right = 0.0, lips = 0.0, flux = 0.0;
+    std::vector<Vec2> wall_force;
+    std::int64_t crossed_down = 0, crossed_up = 0;
+    double fast_p95 = 0.0;
+    Vec2 fast_centroid{};
+    double momentum_start = 0.0;
+  };
+  double upper_momentum(const World& world) const;
+  void sample_fast_grains(const World& world);
+  double inertial_number(const World& world, double& zone_width) const;
+
+  ShearBoxSpec spec_;
+  ShearBoxWalls walls_;
+  std::vector<std::string> wall_names_;
+  EnergyBudget budget_;
+  Interval interval_;
+  std::vector<std::uint8_t> upper_;  // by grain id: centre above the shear plane (after the last step)
+  Rect upper_window_{};
+  bool shearing_ = false;
+  double interval_start_time_ = 0.0;
+  double last_upper_sum_ = 0.0;
+  Vec2 last_fast_centroid_{};
+  double balance_abs_residual_ = 0.0, balance_abs_terms_ = 0.0;
+};
+
+// The free surface over the upper box: one column per grain diameter.
+std::vector<std::pair<double, double>> surface_profile(const World& world, const ShearBoxSpec& spec);
+
+}  // namespace shearbox

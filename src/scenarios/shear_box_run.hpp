@@ -1,0 +1,12 @@
+#pragma once
+// The paper's experiment as one run: random filling, consolidation under gravity, shear of the
+// lower box; every measurement, snapshot and the summary into one results folder
+// (docs/outputs.md).
+#include "scenarios/scene_run.hpp"
+#include "scenarios/shear_box.hpp"
+
+namespace shearbox {
+
+RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options);
+
+}  // namespace shearbox
