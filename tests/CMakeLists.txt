@@ -10,6 +10,8 @@ foreach(layer engine measure output scene scenarios cli)
     if(layer STREQUAL "cli")
       target_link_libraries(test_${layer} PRIVATE shearbox_scenarios GTest::gtest_main)
       add_dependencies(test_${layer} shearbox)
+    elseif(layer STREQUAL "engine")  # the engine's tests build their beds with the scene generators
+      target_link_libraries(test_${layer} PRIVATE shearbox_engine shearbox_scene GTest::gtest_main)
     else()
       target_link_libraries(test_${layer} PRIVATE shearbox_${layer} GTest::gtest_main)
     endif()

@@ -104,6 +104,29 @@ class World {
   void finish_contacts();
   void drift();
 
+  // Solver rows of this step: the active contacts, copied in the fixed colour order (colour 0's
+  // pairs, colour 0's wall contacts, colour 1's pairs, ...) so that the spring pass and the
+  // sweeps stream through one array. A colour touches no grain twice, pairs and wall contacts
+  // included, so a colour may be split among threads without changing a bit.
+  struct SolveRow {
+    double nx, ny, arm_i, arm_j;      // as in ContactRow
+    double spring_n, spring_t;        // N/m
+    double dash_n, dash_t;            // N/m, accumulated over the sweeps
+    double gain_n, gain_t, w_n, w_t;  // as in ContactRow
+    double eta_n, eta_s, mu;          // the contact's law
+    std::uint32_t i, j;               // grain i; grain j, or the wall's index
+    std::uint32_t k;                  // index in pairs_ or wall_contacts_
+    std::uint8_t wall;                // j is a wall
+    std::uint8_t sliding;
+  };
+  void gather_rows();
+  void scatter_rows();
+  template <class Visit>
+  double visit_rows(Visit&& visit, bool threaded);
+  std::vector<SolveRow> rows_;
+  std::vector<std::uint32_t> row_offsets_;  // colour c holds rows_[row_offsets_[c]..[c+1])
+  std::vector<Velocity> wall_vel_;          // wall velocities as bodies of zero inverse mass
+
   Grains grains_;
   Walls walls_;
   ContactLawTable laws_;

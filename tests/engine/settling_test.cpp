@@ -1,0 +1,120 @@
+// Beds at the paper's step and constants: they stay finite and come to rest, the step changes
+// the packing little, and the results are deterministic whatever the number of threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <omp.h>
+
+#include "paper_constants.hpp"
+#include "scene/generators.hpp"
+
+namespace shearbox::test {
+namespace {
+
+Walls box(double width, double height) {
+  return {Wall{.name = "floor", .a = {0, 0}, .b = {width, 0}, .material = 1},
+          Wall{.name = "left", .a = {0, 0}, .b = {0, height}, .material = 1},
+          Wall{.name = "right", .a = {width, 0}, .b = {width, height}, .material = 1}};
+}
+
+World random_bed(std::size_t n, double width, double height, double dt, std::uint64_t seed) {
+  Walls walls = box(width, height);
+  Grains g;
+  Random rng(seed);
+  const std::size_t placed = add_random_grains(g, walls, {0, 0, width, height}, n, {kRadius, 0.0}, kDensity, 0, rng);
+  EXPECT_EQ(placed, n);
+  return World(std::move(g), std::move(walls), paper_laws(), settings(dt, {0.0, -9.81}));
+}
+
+bool all_inside(const World& w, double width) {
+  for (const Position& p : w.grains().pos)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || p.x < 0 || p.x > width || p.y < 0) return false;
+  return true;
+}
+
+double kinetic_per_nmgd(const World& w) {
+  return w.kinetic_energy() / (double(w.grains().size()) * kMass * 9.81 * 2.0 * kRadius);
+}
+
+// Packing fraction from the centre of mass height of a bed of width W: phi = N pi r^2 / (W 2 y_cm).
+double packing_fraction(const World& w, double width) {
+  double y = 0.0;
+  for (const Position& p : w.grains().pos) y += p.y;
+  y /= double(w.grains().size());
+  return double(w.grains().size()) * std::numbers::pi * kRadius * kRadius / (width * 2.0 * y);
+}
+
+double mean_contacts(const World& w) {
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < w.pairs().size(); ++k) c += w.pairs().row[k].active;
+  for (std::size_t k = 0; k < w.wall_contacts().size(); ++k) c += w.wall_contacts().row[k].active;
+  return 2.0 * double(c) / double(w.grains().size());
+}
+
+TEST(Settling, HexPackedBedAtRestStaysAtRest) {
+  // The explicit scheme gives NaN at once here (DESIGN.md); the bed must simply stay.
+  const double width = 0.0305;
+  Grains g;
+  Random rng(1);
+  add_lattice_grains(g, LatticeKind::hex, {kRadius, kRadius}, 2.0 * kRadius, 30, 20, {kRadius, 0.0}, kDensity, 0, rng);
+  World w(std::move(g), box(width, 0.1), paper_laws(), settings(1e-4, {0.0, -9.81}));
+  w.run(10000);
+  EXPECT_TRUE(all_inside(w, width));
+  EXPECT_LT(kinetic_per_nmgd(w), 1e-5);
+}
+
+TEST(Settling, ThreeThousandDisksFromARandomCloudComeToRest) {
+  // The paper's filling of a 60 mm box up to 120 mm. The bed relaxes in intermittent collapses:
+  // after 1 s KE/(N m g d) is still about 1e-4 in every scheme, the explicit one at 2.5e-5 s too
+  // (docs/integrator.md); by 2 s it is at rest.
+  World w = random_bed(3000, 0.06, 0.12, 1e-4, 1);
+  w.run(10000);
+  EXPECT_TRUE(all_inside(w, 0.06));
+  EXPECT_LT(kinetic_per_nmgd(w), 1e-3);
+  w.run(10000);
+  EXPECT_TRUE(all_inside(w, 0.06));
+  EXPECT_LT(kinetic_per_nmgd(w), 1e-5);
+}
+
+TEST(Settling, PaperStepAndConvergedStepAgreeOnPackingAndContacts) {
+  // 300 disks settle for 1.5 s at dt = 1e-4 s and 2.5e-5 s from the same random starts. One
+  // settling is chaotic (a 300-disk bed scatters by about 1 % in packing), so each step is
+  // averaged over four seeds.
+  const double width = 0.02;
+  double phi_coarse = 0, phi_fine = 0, z_coarse = 0, z_fine = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    World coarse = random_bed(300, width, 0.05, 1e-4, seed);
+    World fine = random_bed(300, width, 0.05, 2.5e-5, seed);
+    coarse.run(15000);
+    fine.run(60000);
+    phi_coarse += packing_fraction(coarse, width) / 4;
+    phi_fine += packing_fraction(fine, width) / 4;
+    z_coarse += mean_contacts(coarse) / 4;
+    z_fine += mean_contacts(fine) / 4;
+  }
+  EXPECT_NEAR(phi_coarse, phi_fine, 0.01 * phi_fine);
+  EXPECT_NEAR(z_coarse, z_fine, 0.03 * z_fine);
+}
+
+std::vector<Position> run_threads(int threads) {
+  omp_set_num_threads(threads);
+  // Large enough that the parallel loops are taken (kParallelThreshold items).
+  World w = random_bed(12000, 0.2, 0.12, 1e-4, 3);
+  w.run(300);
+  omp_set_num_threads(omp_get_num_procs());
+  std::vector<Position> out(w.grains().size());
+  for (std::size_t i = 0; i < w.grains().size(); ++i) out[w.grains().id[i]] = w.grains().pos[i];
+  return out;
+}
+
+TEST(Determinism, SameRunGivesBitIdenticalResultsOnOneAndTwoThreads) {
+  const std::vector<Position> one = run_threads(1), again = run_threads(1), two = run_threads(2);
+  ASSERT_EQ(one.size(), two.size());
+  EXPECT_EQ(0, std::memcmp(one.data(), again.data(), one.size() * sizeof(Position)));
+  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Position)));
+}
+
+}  // namespace
+}  // namespace shearbox::test
