@@ -6,3 +6,14 @@ foreach(source ${sources})
   target_link_libraries(${name} PRIVATE shearbox_scenarios benchmark::benchmark)
   shearbox_warnings(${name})
 endforeach()
+
+# The suite checks only that the benchmark programs run on a tiny input and that the output does
+# not depend on the number of threads; no timing is tested (docs/performance.md has the figures).
+add_test(NAME bench_engine_smoke
+         COMMAND engine_bench --benchmark_min_time=0.01)
+set_tests_properties(bench_engine_smoke PROPERTIES ENVIRONMENT "SHEARBOX_BENCH_GRAINS=300" TIMEOUT 300 LABELS bench)
+add_test(NAME bench_scaling_smoke COMMAND scaling 300 5 5)
+set_tests_properties(bench_scaling_smoke PROPERTIES TIMEOUT 300 LABELS bench)
+add_test(NAME bench_threads_identical
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shearbox>)
+set_tests_properties(bench_threads_identical PROPERTIES TIMEOUT 600 LABELS bench)

@@ -1,5 +1,7 @@
 #include "engine/world.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,14 +23,20 @@ struct Relative {
   double slide;     // u_t, m/s: velocity of i's surface relative to j's along t
 };
 
-inline Relative relative(const ContactRow& r, const Velocity& a, const Velocity& b) {
+// Below this many solver rows the spring pass and the sweeps run on one thread: each colour
+// costs the team a barrier, which a small bed does not repay.
+constexpr std::size_t kRowsParallel = 2048;
+
+template <class Row>
+inline Relative relative(const Row& r, const Velocity& a, const Velocity& b) {
   const double dvx = a.vx - b.vx, dvy = a.vy - b.vy;
   return {dvx * r.nx + dvy * r.ny, -dvx * r.ny + dvy * r.nx + a.w * r.arm_i + b.w * r.arm_j};
 }
 
 // Adds the impulse dt*(-fn n + ft t) to i and its opposite to j; the torques about the contact
 // point keep angular momentum (see docs/integrator.md).
-inline void apply_impulse(const ContactRow& r, Body i, Body j, double dt, double fn, double ft) {
+template <class Row>
+inline void apply_impulse(const Row& r, Body i, Body j, double dt, double fn, double ft) {
   const double px = dt * (-fn * r.nx - ft * r.ny), py = dt * (-fn * r.ny + ft * r.nx);
   i.v->vx += px * i.inv_m;
   i.v->vy += py * i.inv_m;
@@ -41,7 +49,8 @@ inline void apply_impulse(const ContactRow& r, Body i, Body j, double dt, double
 // One Gauss-Seidel visit: the exact implicit dashpot response of this contact alone, given the
 // current velocities, projected on the no-tension and Coulomb limits. Returns the largest
 // velocity change it made, m/s.
-inline double solve_contact(ContactRow& r, const ContactLaw& law, Body i, Body j, double dt) {
+template <class Row, class Law>
+inline double solve_contact(Row& r, const Law& law, Body i, Body j, double dt) {
   const Relative u = relative(r, *i.v, *j.v);
   double dash_n = r.dash_n + (law.eta_n * u.approach - r.dash_n) * r.gain_n;
   if (r.spring_n + dash_n < 0.0) dash_n = -r.spring_n;  // never attractive
@@ -139,6 +148,71 @@ double World::for_each_contact_in_order(Visit&& visit) {
   return largest;
 }
 
+// Called by every thread of the current team (or by one thread outside a parallel region):
+// visits the solver rows colour by colour, each colour split among the team, with a barrier
+// after each colour. Returns the largest value this thread's visits returned.
+template <class Visit>
+double World::visit_rows(Visit&& visit) {
+  double largest = 0.0;
+  const std::size_t colours = row_offsets_.empty() ? 0 : row_offsets_.size() - 1;
+  SolveRow* rows = rows_.data();
+  Velocity* vel = grains_.vel.data();
+  const double* inv_m = grains_.inv_mass.data();
+  const double* inv_i = grains_.inv_inertia.data();
+  const Velocity* wall_vel = wall_vel_.data();
+  for (std::size_t c = 0; c < colours; ++c) {
+    const long begin = long(row_offsets_[c]), end = long(row_offsets_[c + 1]);
+#pragma omp for schedule(static)
+    for (long n = begin; n < end; ++n) {
+      SolveRow& r = rows[n];
+      const Body bi{&vel[r.i], inv_m[r.i], inv_i[r.i]};
+      if (r.wall) {
+        Velocity wv = wall_vel[r.j];  // immovable: inverse mass 0
+        largest = std::max(largest, visit(r, bi, Body{&wv, 0.0, 0.0}));
+      } else {
+        largest = std::max(largest, visit(r, bi, Body{&vel[r.j], inv_m[r.j], inv_i[r.j]}));
+      }
+    }
+  }
+  return largest;
+}
+
+// Copies this step's active contacts into rows_, in the colour order of
+// for_each_contact_in_order.
+void World::gather_rows() {
+  const std::size_t colours = colouring_.colours();
+  rows_.clear();
+  row_offsets_.assign(colours + 1, 0);
+  wall_vel_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
+  auto add = [&](const ContactSet& set, std::uint32_t k, bool wall) {
+    const ContactRow& c = set.row[k];
+    if (!c.active) return;
+    const ContactLaw& law = laws_.at(c.law);
+    rows_.push_back(SolveRow{c.nx, c.ny, c.arm_i, c.arm_j, c.spring_n, c.spring_t, c.dash_n, c.dash_t, c.gain_n,
+                             c.gain_t, c.w_n, c.w_t, law.eta_n, law.eta_s, law.mu, set.first[k], set.second[k], k,
+                             std::uint8_t(wall), c.sliding});
+  };
+  for (std::size_t c = 0; c < colours; ++c) {
+    for (std::uint32_t n = colouring_.pair_offsets[c]; n < colouring_.pair_offsets[c + 1]; ++n)
+      add(pairs_, colouring_.pair_order[n], false);
+    for (std::uint32_t n = colouring_.wall_offsets[c]; n < colouring_.wall_offsets[c + 1]; ++n)
+      add(wall_contacts_, colouring_.wall_order[n], true);
+    row_offsets_[c + 1] = std::uint32_t(rows_.size());
+  }
+}
+
+// Returns the sweeps' dashpot forces and slider states to the contact sets.
+void World::scatter_rows() {
+  parallel_for(rows_.size(), [&](std::size_t n) {
+    const SolveRow& r = rows_[n];
+    ContactRow& c = (r.wall ? wall_contacts_ : pairs_).row[r.k];
+    c.dash_n = r.dash_n;
+    c.dash_t = r.dash_t;
+    c.sliding = r.sliding;
+  });
+}
+
 World::World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings settings)
     : grains_(std::move(grains)),
       walls_(std::move(walls)),
@@ -152,11 +226,14 @@ void World::step() {
     force_rebuild_ = false;
   }
   contact_geometry();
+  gather_rows();
   apply_springs_and_gravity();
-  if (settings_.integrator.scheme == Scheme::implicit_dashpots)
+  if (settings_.integrator.scheme == Scheme::implicit_dashpots) {
     solve_dashpots_implicit();
-  else
+    scatter_rows();
+  } else {
     apply_dashpots_explicit();
+  }
   finish_contacts();
   drift();
 }
@@ -284,10 +361,13 @@ void World::apply_springs_and_gravity() {
     grains_.vel[i].vx += dt * g.x;
     grains_.vel[i].vy += dt * g.y;
   });
-  for_each_contact_in_order([&](ContactRow& r, Body bi, Body bj) {
-    apply_impulse(r, bi, bj, dt, r.spring_n + r.dash_n, r.spring_t + r.dash_t);
-    return 0.0;
-  });
+  const bool threaded = rows_.size() >= kRowsParallel && omp_get_max_threads() > 1;
+#pragma omp parallel if (threaded)
+  visit_rows(
+      [&](SolveRow& r, Body bi, Body bj) {
+        apply_impulse(r, bi, bj, dt, r.spring_n + r.dash_n, r.spring_t + r.dash_t);
+        return 0.0;
+      });
 }
 
 void World::solve_dashpots_implicit() {
@@ -295,12 +375,25 @@ void World::solve_dashpots_implicit() {
   const IntegratorSettings& s = settings_.integrator;
   int sweep = 0;
   double residual = 0.0;
-  while (sweep < s.max_sweeps) {
-    residual = for_each_contact_in_order([&](ContactRow& r, Body bi, Body bj) {
-      return solve_contact(r, laws_.at(r.law), bi, bj, dt);
-    });
-    ++sweep;
-    if (residual <= s.tolerance) break;
+  const bool threaded = rows_.size() >= kRowsParallel && omp_get_max_threads() > 1;
+  // Each thread's largest change of a sweep, double-buffered by the sweep's parity so that a
+  // thread may start the next sweep while another still reads this one's.
+  std::vector<double> largest(2 * std::size_t(omp_get_max_threads()), 0.0);
+#pragma omp parallel if (threaded)
+  {
+    const auto t = std::size_t(omp_get_thread_num()), team = std::size_t(omp_get_num_threads());
+    for (int n = 0; n < s.max_sweeps; ++n) {
+      double* slot = largest.data() + std::size_t(n & 1) * team;
+      slot[t] = visit_rows([&](SolveRow& r, Body bi, Body bj) { return solve_contact(r, r, bi, bj, dt); });
+#pragma omp barrier
+      double res = 0.0;
+      for (std::size_t k = 0; k < team; ++k) res = std::max(res, slot[k]);
+      if (t == 0) {
+        sweep = n + 1;
+        residual = res;
+      }
+      if (res <= s.tolerance) break;  // every thread sees the same res and stops together
+    }
   }
   stats_.sweeps += std::uint64_t(sweep);
   stats_.last_sweeps = sweep;

@@ -122,7 +122,7 @@ class World {
   void gather_rows();
   void scatter_rows();
   template <class Visit>
-  double visit_rows(Visit&& visit, bool threaded);
+  double visit_rows(Visit&& visit);
   std::vector<SolveRow> rows_;
   std::vector<std::uint32_t> row_offsets_;  // colour c holds rows_[row_offsets_[c]..[c+1])
   std::vector<Velocity> wall_vel_;          // wall velocities as bodies of zero inverse mass

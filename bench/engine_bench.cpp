@@ -1,0 +1,108 @@
+// Google Benchmark programs for the engine's three kernels, on a bed of N disks of the paper
+// (Table 1, dt = 1e-4 s) pressed together under gravity from a hex lattice of touching disks, 60
+// rows deep in a box as wide as N needs:
+//   BM_ContactForces  one explicit step (contact geometry, springs and dashpots at v_n, drift)
+//                     at half of Table 1's damping: the contact-force kernel without the solve;
+//   BM_NeighborBuild  one rebuild of the Verlet list (cell grid, candidates, history, colouring);
+//   BM_Integrator     one implicit step (geometry, springs, Gauss-Seidel sweeps to the default
+//                     tolerance, finish, drift), the step every run takes.
+// Items per second are particle-steps (or particle-rebuilds) per second.
+//   build/bench/bench/engine_bench [--benchmark_filter=...] [--benchmark_min_time=0.5s]
+// SHEARBOX_BENCH_GRAINS=300 limits the beds to that many grains (the ctest smoke test).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "engine/world.hpp"
+
+using namespace shearbox;
+
+namespace {
+
+constexpr double kR = 0.5e-3, kRho = 1607.0;
+
+World make_bed(std::size_t n, Scheme scheme) {
+  const std::size_t rows = std::min<std::size_t>(60, n), cols = (n + rows - 1) / rows;
+  const double width = 2.0 * kR * double(cols) + kR;
+  Grains g;
+  for (std::size_t j = 0; j < rows; ++j)
+    for (std::size_t i = 0; i < cols && g.size() < n; ++i)
+      g.add({kR + 2.0 * kR * double(i) + (j % 2 ? kR : 0.0), kR + std::sqrt(3.0) * kR * double(j)}, {}, kR, kRho, 0);
+  Walls walls{Wall{.name = "left", .a = {0, 0}, .b = {0, 0.12}, .material = 1},
+              Wall{.name = "right", .a = {width, 0}, .b = {width, 0.12}, .material = 1},
+              Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
+  ContactLawTable laws(2);
+  laws.set(0, 0, {20000, 5000, 7.10, 3.55, 1.0});
+  laws.set(0, 1, {30000, 7500, 8.70, 4.35, 0.5});
+  laws.set(1, 1, {});
+  WorldSettings s;
+  s.dt = 1e-4;
+  World w(std::move(g), std::move(walls), laws, s);
+  w.run(100);  // the bed presses together: every grain in contact
+  if (scheme == Scheme::explicit_euler) {
+    // Same bed, explicit scheme with half of Table 1's damping (the LAMMPS peer's): the explicit
+    // step is unstable at the full damping and this step.
+    WorldSettings e = s;
+    e.integrator.scheme = Scheme::explicit_euler;
+    ContactLawTable half(2);
+    half.set(0, 0, {20000, 5000, 3.55, 1.775, 1.0});
+    half.set(0, 1, {30000, 7500, 4.35, 2.175, 0.5});
+    half.set(1, 1, {});
+    World x(w.grains(), w.walls(), half, e);
+    x.run(2);
+    return x;
+  }
+  return w;
+}
+
+std::size_t grains_arg(benchmark::State& state) {
+  std::size_t n = std::size_t(state.range(0));
+  if (const char* cap = std::getenv("SHEARBOX_BENCH_GRAINS")) n = std::min<std::size_t>(n, std::strtoull(cap, nullptr, 10));
+  return n;
+}
+
+void BM_ContactForces(benchmark::State& state) {
+  World w = make_bed(grains_arg(state), Scheme::explicit_euler);
+  for (auto _ : state) {
+    w.step();
+    benchmark::DoNotOptimize(w.grains().vel.data());
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(w.grains().size()));
+  state.counters["candidates_per_grain"] = double(w.pairs().size()) / double(w.grains().size());
+}
+
+void BM_NeighborBuild(benchmark::State& state) {
+  World w = make_bed(grains_arg(state), Scheme::implicit_dashpots);
+  Grains g = w.grains();
+  ContactSet pairs = w.pairs(), walls = w.wall_contacts();
+  Colouring colouring;
+  NeighborList list(w.settings().neighbor);
+  for (auto _ : state) {
+    list.rebuild(g, w.walls(), pairs, walls, colouring);
+    benchmark::DoNotOptimize(pairs.first.data());
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(g.size()));
+  state.counters["colours"] = double(colouring.colours());
+}
+
+void BM_Integrator(benchmark::State& state) {
+  World w = make_bed(grains_arg(state), Scheme::implicit_dashpots);
+  const std::uint64_t sweeps0 = w.solver_stats().sweeps, steps0 = w.solver_stats().steps;
+  for (auto _ : state) {
+    w.step();
+    benchmark::DoNotOptimize(w.grains().vel.data());
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(w.grains().size()));
+  state.counters["sweeps_per_step"] =
+      double(w.solver_stats().sweeps - sweeps0) / double(std::max<std::uint64_t>(1, w.solver_stats().steps - steps0));
+}
+
+}  // namespace
+
+BENCHMARK(BM_ContactForces)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NeighborBuild)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Integrator)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# LAMMPS against this program on the two peer workloads of ../shared/peer/lammps/ (see
+# docs/performance.md). Installs LAMMPS from Debian if it is missing, then runs, one after the
+# other on this machine, LAMMPS and shearbox on in.shear2d / bench/lammps-peer.toml and on
+# in.shear2d-converged / bench/lammps-peer-converged.toml, and prints for each the two
+# whole-process wall times, the particle-steps per second and the ratio LAMMPS / shearbox.
+#
+#   bench/lammps_compare.sh [--repeat N] [--shearbox BINARY] [--threads T]
+#
+# With --repeat N each program runs N times and the best (shortest) wall time counts: the machine
+# is shared, and the best of several runs is the least disturbed one.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(dirname "$here")"
+peer="${SHEARBOX_LAMMPS_PEER:-$root/../shared/peer/lammps}"
+shearbox="$root/build/bench/shearbox"
+repeat=1
+threads=0
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --repeat) repeat="$2"; shift 2 ;;
+    --shearbox) shearbox="$2"; shift 2 ;;
+    --threads) threads="$2"; shift 2 ;;
+    *) echo "usage: $0 [--repeat N] [--shearbox BINARY] [--threads T]" >&2; exit 2 ;;
+  esac
+done
+
+lmp=""
+for name in lmp lmp_serial lmp_stable; do
+  if command -v "$name" > /dev/null 2>&1; then lmp="$(command -v "$name")"; break; fi
+done
+if [[ -z "$lmp" ]]; then
+  echo "LAMMPS is missing: installing the Debian package lammps" >&2
+  if [[ $(id -u) -eq 0 ]]; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y lammps > /dev/null
+  else
+    sudo DEBIAN_FRONTEND=noninteractive apt-get install -y lammps > /dev/null
+  fi
+  for name in lmp lmp_serial lmp_stable; do
+    if command -v "$name" > /dev/null 2>&1; then lmp="$(command -v "$name")"; break; fi
+  done
+  [[ -n "$lmp" ]] || { echo "no LAMMPS binary after installing (dpkg -L lammps | grep bin)" >&2; exit 1; }
+fi
+[[ -x "$shearbox" ]] || { echo "no shearbox binary at $shearbox: build it first (see docs/performance.md)" >&2; exit 1; }
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+# Whole-process wall time in seconds of the command, the best of $repeat runs.
+best_time() {
+  local best=""
+  for ((r = 0; r < repeat; ++r)); do
+    local start end t
+    start=$(date +%s.%N)
+    "$@" > "$work/out.txt" 2>&1 || { cat "$work/out.txt" >&2; exit 1; }
+    end=$(date +%s.%N)
+    t=$(echo "$end - $start" | bc -l)
+    if [[ -z "$best" ]] || (( $(echo "$t < $best" | bc -l) )); then best="$t"; fi
+  done
+  echo "$best"
+}
+
+grains=3000
+printf "%-22s %8s %12s %12s %14s %14s %8s\n" workload steps lammps_s shearbox_s lammps_pstep_s shearbox_pstep_s ratio
+for pair in "in.shear2d:lammps-peer:50000" "in.shear2d-converged:lammps-peer-converged:200000"; do
+  IFS=: read -r input scene steps <<< "$pair"
+  t_lmp=$(cd "$work" && best_time "$lmp" -in "$peer/$input" -log "$work/$input.log" -screen none)
+  t_sb=$(best_time "$shearbox" run "$here/$scene.toml" --out "$work/$scene" --force --quiet --threads "$threads")
+  ps_lmp=$(echo "$grains * $steps / $t_lmp" | bc -l)
+  ps_sb=$(echo "$grains * $steps / $t_sb" | bc -l)
+  ratio=$(echo "$t_lmp / $t_sb" | bc -l)
+  printf "%-22s %8d %12.2f %12.2f %14.3g %14.3g %8.2f\n" "$scene" "$steps" "$t_lmp" "$t_sb" "$ps_lmp" "$ps_sb" "$ratio"
+done

@@ -1,0 +1,62 @@
+// Cost per grain-step and memory per grain against the number of grains: a bed of N disks of
+// the paper (Table 1, dt = 1e-4 s, the default integrator settings) 60 rows deep, from a hex
+// lattice of touching disks, in a box as wide as N needs (a 1 000 000-grain bed is 16.7 m wide).
+// The bed first presses together under gravity for `warmup` steps; the next `steps` are timed.
+// Run one N per process, so that the peak resident memory is that of that bed alone:
+//   build/bench/bench/scaling N [steps=200] [warmup=100]
+// prints one line: grains, steps, seconds, particle-steps/s, ns per grain-step, peak bytes per
+// grain, sweeps per step, candidates per grain, threads. bench/scaling.sh runs the table.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include <omp.h>
+
+#include "engine/world.hpp"
+
+using namespace shearbox;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: scaling N [steps=200] [warmup=100]\n");
+    return 2;
+  }
+  const auto n = std::size_t(std::strtoull(argv[1], nullptr, 10));
+  const auto steps = std::uint64_t(argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 200);
+  const auto warmup = std::uint64_t(argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 100);
+  constexpr double kR = 0.5e-3, kRho = 1607.0;
+  const std::size_t rows = std::min<std::size_t>(60, n), cols = (n + rows - 1) / rows;
+  const double width = 2.0 * kR * double(cols) + kR;
+  Grains g;
+  for (std::size_t j = 0; j < rows; ++j)
+    for (std::size_t i = 0; i < cols && g.size() < n; ++i)
+      g.add({kR + 2.0 * kR * double(i) + (j % 2 ? kR : 0.0), kR + std::sqrt(3.0) * kR * double(j)}, {}, kR, kRho, 0);
+  Walls walls{Wall{.name = "left", .a = {0, 0}, .b = {0, 0.12}, .material = 1},
+              Wall{.name = "right", .a = {width, 0}, .b = {width, 0.12}, .material = 1},
+              Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
+  ContactLawTable laws(2);
+  laws.set(0, 0, {20000, 5000, 7.10, 3.55, 1.0});
+  laws.set(0, 1, {30000, 7500, 8.70, 4.35, 0.5});
+  laws.set(1, 1, {});
+  WorldSettings s;
+  s.dt = 1e-4;
+  World w(std::move(g), std::move(walls), laws, s);
+  w.run(warmup);
+  const std::uint64_t sweeps0 = w.solver_stats().sweeps;
+  const auto start = std::chrono::steady_clock::now();
+  w.run(steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peak_bytes = double(usage.ru_maxrss) * 1024.0;
+  const double grain_steps = double(n) * double(steps);
+  std::printf("grains=%zu steps=%llu seconds=%.3f particle_steps_per_s=%.4g ns_per_grain_step=%.1f "
+              "peak_bytes_per_grain=%.0f sweeps_per_step=%.2f candidates_per_grain=%.2f threads=%d\n",
+              n, static_cast<unsigned long long>(steps), seconds, grain_steps / seconds, 1e9 * seconds / grain_steps,
+              peak_bytes / double(n), double(w.solver_stats().sweeps - sweeps0) / double(steps),
+              double(w.pairs().size() + w.wall_contacts().size()) / double(n), omp_get_max_threads());
+  return 0;
+}

@@ -1,0 +1,176 @@
+// The shear-box experiment on a reduced box (300 grains, 20 mm wide, 0.5 s of consolidation,
+// 1 mm of shear): the box holds its grains, carries their weight, shears them, and its outputs
+// agree with each other; at a converged step its momentum balance and energy budgets close.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <regex>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "csv_table.hpp"
+#include "scenarios/shear_box_run.hpp"
+
+namespace shearbox::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> reduced_box(double dt) {
+  return {"shear_box.grain_count=300", "shear_box.width=0.02", "shear_box.shear_plane=0.008",
+          "shear_box.height=0.04", "shear_box.consolidation=0.5", "shear_box.shear_distance=1e-3",
+          fmt::format("simulation.time_step={}", dt),
+          // one row per step during shear, so that a snapshot's instant equals its row
+          fmt::format("shear_box.record.displacement_interval={}", 1e-3 * dt),
+          "shear_box.record.snapshots_at=[0.0, 5e-4, 1e-3]", "shear_box.record.snapshot_every=2.5e-4"};
+}
+
+fs::path run(const std::string& name, double dt) {
+  // One folder per process: ctest runs tests of this file side by side.
+  const fs::path out = fs::temp_directory_path() / fmt::format("shearbox_test_{}_{}", name, ::getpid());
+  const ShearBoxScene box = load_shear_box(fs::path(SHEARBOX_SOURCE_DIR) / "configs/paper.toml", reduced_box(dt));
+  RunOptions options;
+  options.out = out;
+  options.force = true;
+  options.quiet = true;
+  run_shear_box(box, options);
+  return out;
+}
+
+nlohmann::json summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+class ReducedShearBox : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { dir_ = new fs::path(run("paper_step", 1e-4)); }
+  static void TearDownTestSuite() { delete dir_; }
+  static fs::path* dir_;
+};
+fs::path* ReducedShearBox::dir_ = nullptr;
+
+TEST_F(ReducedShearBox, NoGrainLeavesTheBox) {
+  const CsvTable index((*dir_ / "snapshots/index.csv").string());
+  const double r = 0.5e-3, W = 0.02;
+  for (const std::string& i : index.text.at("index")) {
+    const CsvTable grains(fmt::format("{}/snapshots/grains_{:04d}.csv", dir_->string(), std::stoi(i)));
+    for (std::size_t k = 0; k < grains.rows; ++k) {
+      const double x = std::stod(grains.text.at("x_m")[k]), y = std::stod(grains.text.at("y_m")[k]);
+      // Inside the union of the boxes (the lower one moves at most 1 mm) and above the floor.
+      ASSERT_GT(x, -r) << "snapshot " << i;
+      ASSERT_LT(x, W + 1e-3 + r) << "snapshot " << i;
+      ASSERT_GT(y, 0.0) << "snapshot " << i;
+      ASSERT_LT(y, 0.04) << "snapshot " << i;
+    }
+    EXPECT_EQ(grains.rows, 300u);
+  }
+}
+
+TEST_F(ReducedShearBox, WallsCarryTheBedsWeightAfterConsolidation) {
+  const CsvTable t((*dir_ / "timeseries.csv").string());
+  const auto time = t.numbers("time_s");
+  double sum = 0.0;
+  int rows = 0;
+  for (std::size_t k = 0; k < t.rows; ++k) {
+    if (t.text.at("stage")[k] != "consolidation" || time[k] <= 0.45) continue;  // the last 0.05 s
+    for (const std::string& c : t.header)
+      if (c.rfind("wall_", 0) == 0 && c.find("_fy_N_per_m") != std::string::npos) sum += std::stod(t.text.at(c)[k]);
+    ++rows;
+  }
+  ASSERT_GT(rows, 3);
+  const double weight = 300 * 1607.0 * std::numbers::pi * 0.25e-6 * 9.81;  // N/m
+  EXPECT_NEAR(-sum / rows, weight, 0.01 * weight);
+}
+
+TEST_F(ReducedShearBox, SettledPackingFractionIsThatOfARandomDiskPacking) {
+  const CsvTable t((*dir_ / "timeseries.csv").string());
+  for (const char* column : {"porosity_lower", "porosity_upper"}) {
+    // The first shear row: the bed as consolidation left it.
+    std::size_t k = 0;
+    while (t.text.at("stage")[k] != "shear") ++k;
+    const double phi = 1.0 - std::stod(t.text.at(column)[k]);
+    EXPECT_GT(phi, 0.78) << column;
+    EXPECT_LT(phi, 0.87) << column;
+  }
+}
+
+TEST_F(ReducedShearBox, ShearingLoadsTheRightWall) {
+  const CsvTable t((*dir_ / "timeseries.csv").string());
+  const auto time = t.numbers("time_s"), force = t.numbers("shear_force_N_per_m"), d = t.numbers("shear_displacement_mm");
+  double rest = 0, sheared = 0;
+  int n_rest = 0, n_sheared = 0;
+  for (std::size_t k = 0; k < t.rows; ++k) {
+    const bool consolidating = t.text.at("stage")[k] == "consolidation";
+    if (consolidating && time[k] > 0.4) rest += force[k], ++n_rest;
+    if (!consolidating && d[k] >= 0.5 && d[k] <= 1.0) sheared += force[k], ++n_sheared;
+  }
+  ASSERT_GT(n_rest, 0);
+  ASSERT_GT(n_sheared, 0);
+  EXPECT_GE(sheared / n_sheared, 2.0 * rest / n_rest);
+}
+
+TEST_F(ReducedShearBox, SnapshotContactsSumToTheTimeSeries) {
+  const CsvTable index((*dir_ / "snapshots/index.csv").string());
+  const CsvTable t((*dir_ / "timeseries.csv").string());
+  const auto times = t.numbers("time_s"), upper = t.numbers("contact_force_sum_upper_N_per_m"),
+             lower = t.numbers("contact_force_sum_lower_N_per_m");
+  int checked = 0;
+  for (std::size_t s = 0; s < index.rows; ++s) {
+    if (index.text.at("label")[s] == "initial") continue;
+    const double time = std::stod(index.text.at("time_s")[s]);
+    std::size_t k = 0;
+    while (k < t.rows && std::abs(times[k] - time) > 1e-9) ++k;
+    if (k == t.rows || t.text.at("stage")[k] != "shear") continue;
+    const CsvTable contacts(fmt::format("{}/snapshots/contacts_{:04d}.csv", dir_->string(), std::stoi(index.text.at("index")[s])));
+    double up = 0, down = 0;
+    for (std::size_t c = 0; c < contacts.rows; ++c) {
+      if (contacts.text.at("kind")[c] != "grain") continue;
+      const double f = std::hypot(std::stod(contacts.text.at("fn_N_per_m")[c]), std::stod(contacts.text.at("ft_N_per_m")[c]));
+      (std::stod(contacts.text.at("y_m")[c]) > 0.008 ? up : down) += f;
+    }
+    EXPECT_NEAR(up, upper[k], 1e-9 * upper[k]) << "snapshot " << s;
+    EXPECT_NEAR(down, lower[k], 1e-9 * lower[k]) << "snapshot " << s;
+    ++checked;
+  }
+  EXPECT_GE(checked, 4);
+}
+
+TEST_F(ReducedShearBox, ParaViewCollectionNamesEverySnapshot) {
+  for (const char* kind : {"grains", "contacts"}) {
+    std::ifstream in(*dir_ / (std::string(kind) + ".pvd"));
+    const std::string pvd((std::istreambuf_iterator<char>(in)), {});
+    std::size_t vtp = 0;
+    for (const auto& e : fs::directory_iterator(*dir_ / "snapshots"))
+      if (e.path().extension() == ".vtp" && e.path().filename().string().rfind(kind, 0) == 0) {
+        ++vtp;
+        EXPECT_NE(pvd.find("snapshots/" + e.path().filename().string()), std::string::npos) << e.path();
+      }
+    const CsvTable index((*dir_ / "snapshots/index.csv").string());
+    EXPECT_EQ(vtp, index.rows) << kind;
+  }
+}
+
+TEST_F(ReducedShearBox, SummaryFindsACriticalFailure) {
+  const nlohmann::json s = summary(*dir_);
+  ASSERT_TRUE(s["critical_failure"].is_object());
+  EXPECT_GT(s["critical_failure"]["drop_N_per_m"].get<double>(), 0.0);
+  EXPECT_LE(s["critical_failure"]["shear_displacement_mm"].get<double>(), 1.0);
+  EXPECT_GT(s["particle_steps_per_second"].get<double>(), 0.0);
+}
+
+TEST(ReducedShearBoxConverged, MomentumBalanceAndEnergyBudgetsClose) {
+  const fs::path dir = run("converged", 2.5e-5);
+  const nlohmann::json s = summary(dir);
+  EXPECT_LT(s["momentum_balance"]["relative_error"].get<double>(), 0.01);
+  EXPECT_LT(s["energy_budget"]["consolidation"]["relative_error"].get<double>(), 0.01);
+  EXPECT_LT(s["energy_budget"]["shear"]["relative_error"].get<double>(), 0.01);
+}
+
+}  // namespace
+}  // namespace shearbox::test
