@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "engine/stability.hpp"
+#include "scenarios/ensemble.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/scene_run.hpp"
@@ -37,6 +38,18 @@ int command_run(const CommandOptions& o) {
   const std::filesystem::path config = o.config.empty() ? default_config() : o.config;
   set_threads(o.threads);
   const bool shear_box = is_shear_box_config(config);
+  if (!o.seeds.empty()) {
+    if (!shear_box) throw UsageError("--seeds runs realisations of a shear-box configuration ([shear_box] table)");
+    const ShearBoxScene box = load_shear_box(config, o.overrides);
+    RunOptions run;
+    run.out = o.out.empty() ? std::filesystem::path("results") / box.scene.name : o.out;
+    run.force = o.force;
+    run.quiet = o.quiet;
+    const EnsembleResult e = run_ensemble(config, o.overrides, parse_seeds(o.seeds), run);
+    std::printf("%s: %zu realisations in %.1f s\nresults: %s (seed_*/, ensemble.csv, ensemble.json)\n", box.scene.name.c_str(),
+                e.runs.size(), e.wall_time_s, e.out.string().c_str());
+    return 0;
+  }
   const ShearBoxScene box = shear_box ? load_shear_box(config, o.overrides) : ShearBoxScene{};
   const Scene scene = shear_box ? box.scene : load_scene(config, o.overrides);
   RunOptions run;

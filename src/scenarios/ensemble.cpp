@@ -1,0 +1,158 @@
+#include "scenarios/ensemble.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "output/csv_writer.hpp"
+#include "output/json_file.hpp"
+#include "scenarios/load.hpp"
+#include "scenarios/output_dir.hpp"
+#include "scenarios/shear_box_run.hpp"
+
+namespace shearbox {
+
+std::vector<std::uint64_t> parse_seeds(const std::string& text) {
+  std::vector<std::uint64_t> seeds;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0')
+      throw UsageError(fmt::format("--seeds '{}': give a count (4) or a list of seeds (3,7,11)", text));
+    seeds.push_back(v);
+  }
+  if (seeds.size() == 1 && text.find(',') == std::string::npos) {
+    const std::uint64_t n = seeds[0];
+    if (n == 0 || n > 10000) throw UsageError(fmt::format("--seeds {}: the count must be from 1 to 10000", n));
+    seeds.clear();
+    for (std::uint64_t s = 1; s <= n; ++s) seeds.push_back(s);
+  }
+  return seeds;
+}
+
+EnsembleResult run_ensemble(const std::filesystem::path& config, const std::vector<std::string>& overrides,
+                            const std::vector<std::uint64_t>& seeds, const RunOptions& options) {
+  // Load every realisation first: a bad configuration stops before any run.
+  std::vector<ShearBoxScene> boxes;
+  for (std::uint64_t s : seeds) {
+    std::vector<std::string> o = overrides;
+    o.push_back(fmt::format("simulation.seed={}", s));
+    boxes.push_back(load_shear_box(config, o));
+  }
+  prepare_output_dir(options.out, options.force);
+  EnsembleResult result;
+  result.out = options.out;
+  result.runs.resize(seeds.size());
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  std::vector<std::string> errors(seeds.size());
+  auto worker = [&] {
+    omp_set_num_threads(1);  // one realisation a core
+    for (std::size_t k = next++; k < seeds.size(); k = next++) {
+      RunOptions o = options;
+      o.out = options.out / fmt::format("seed_{}", seeds[k]);
+      o.quiet = true;
+      try {
+        result.runs[k] = run_shear_box(boxes[k], o);
+        std::lock_guard<std::mutex> lock(print);
+        if (!options.quiet)
+          std::fprintf(stderr, "seed %llu done in %.1f s -> %s\n", static_cast<unsigned long long>(seeds[k]),
+                       result.runs[k].wall_time_s, o.out.string().c_str());
+      } catch (const std::exception& e) {
+        errors[k] = e.what();
+      }
+    }
+  };
+  const unsigned cores = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), unsigned(seeds.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < cores; ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (std::size_t k = 0; k < seeds.size(); ++k)
+    if (!errors[k].empty()) throw std::runtime_error(fmt::format("seed {}: {}", seeds[k], errors[k]));
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summarise_ensemble(options.out, seeds);
+  return result;
+}
+
+namespace {
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+Table read_csv(const std::filesystem::path& path) {
+  Table t;
+  std::ifstream in(path);
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+    return out;
+  };
+  if (std::getline(in, line)) t.header = split(line);
+  while (std::getline(in, line)) t.rows.push_back(split(line));
+  return t;
+}
+}  // namespace
+
+void summarise_ensemble(const std::filesystem::path& out, const std::vector<std::uint64_t>& seeds) {
+  std::vector<Table> tables;
+  for (std::uint64_t s : seeds) tables.push_back(read_csv(out / fmt::format("seed_{}", s) / "timeseries.csv"));
+  const Table& first = tables.front();
+  std::size_t rows = first.rows.size();
+  for (const Table& t : tables) rows = std::min(rows, t.rows.size());
+  std::vector<std::string> columns{"time_s", "stage", "shear_displacement_mm"};
+  std::vector<std::size_t> numeric;
+  for (std::size_t c = 0; c < first.header.size(); ++c) {
+    const std::string& name = first.header[c];
+    if (name == "time_s" || name == "stage" || name == "shear_displacement_mm") continue;
+    numeric.push_back(c);
+    columns.push_back(name + "_mean");
+    columns.push_back(name + "_std");
+  }
+  CsvWriter csv(out / "ensemble.csv", columns);
+  const double n = double(tables.size());
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<CsvValue> row{std::stod(first.rows[r][0]), first.rows[r][1], std::stod(first.rows[r][2])};
+    for (std::size_t c : numeric) {
+      double sum = 0.0, sum2 = 0.0;
+      for (const Table& t : tables) {
+        const double v = std::stod(t.rows[r][c]);
+        sum += v;
+        sum2 += v * v;
+      }
+      const double mean = sum / n;
+      row.emplace_back(mean);
+      row.emplace_back(n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1.0))) : 0.0);
+    }
+    csv.row(row);
+  }
+  nlohmann::json per_seed = nlohmann::json::array();
+  std::vector<double> f;
+  for (std::uint64_t s : seeds) {
+    std::ifstream in(out / fmt::format("seed_{}", s) / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    per_seed.push_back({{"seed", s}, {"critical_failure", summary["critical_failure"]}});
+    if (summary["critical_failure"].is_object()) f.push_back(summary["critical_failure"]["shear_displacement_mm"].get<double>());
+  }
+  double mean = 0.0, var = 0.0;
+  for (double v : f) mean += v / double(f.size());
+  for (double v : f) var += (v - mean) * (v - mean) / std::max(1.0, double(f.size()) - 1.0);
+  write_json_atomically(out / "ensemble.json",
+                        {{"seeds", seeds},
+                         {"critical_failure_mm", {{"mean", f.empty() ? 0.0 : mean}, {"std", std::sqrt(var)}, {"count", f.size()}}},
+                         {"runs", per_seed}});
+}
+
+}  // namespace shearbox
