@@ -19,6 +19,28 @@ def seed_folders(path):
     return [folder for _, folder in sorted(found)]
 
 
+def band(runs, values_of):
+    """Mean and spread over runs of a shear-stage quantity values_of(run), on the first run's
+    displacement grid: (d, mean, low, high); low and high are None for one run. The band is
+    mean +/- one standard deviation over the runs."""
+    grid = runs[0].shear("shear_displacement_mm")
+    curves = []
+    for run in runs:
+        values = values_of(run)
+        if values is None:
+            continue
+        d = run.shear("shear_displacement_mm")
+        curves.append(np.interp(grid, d, values) if len(d) else np.full(len(grid), np.nan))
+    if not curves:
+        return grid, None, None, None
+    stack = np.vstack(curves)
+    mean = np.nanmean(stack, axis=0)
+    if len(curves) == 1:
+        return grid, mean, None, None
+    spread = np.nanstd(stack, axis=0)
+    return grid, mean, mean - spread, mean + spread
+
+
 class RunSet:
     """One run, or the seeds of an ensemble, with one label for legends and tables."""
 
@@ -49,25 +71,8 @@ class RunSet:
         return text
 
     def band(self, values_of):
-        """Mean and spread over the runs of a shear-stage quantity values_of(run), on the first
-        run's displacement grid: (d, mean, low, high); low and high are None for one run. The
-        band is mean +/- one standard deviation over the seeds."""
-        grid = self.first.shear("shear_displacement_mm")
-        curves = []
-        for run in self.runs:
-            values = values_of(run)
-            if values is None:
-                continue
-            d = run.shear("shear_displacement_mm")
-            curves.append(np.interp(grid, d, values) if len(d) else np.full(len(grid), np.nan))
-        if not curves:
-            return grid, None, None, None
-        stack = np.vstack(curves)
-        mean = np.nanmean(stack, axis=0)
-        if len(curves) == 1:
-            return grid, mean, None, None
-        spread = np.nanstd(stack, axis=0)
-        return grid, mean, mean - spread, mean + spread
+        """Mean and spread over the runs of a shear-stage quantity values_of(run): see band()."""
+        return band(self.runs, values_of)
 
     def column_band(self, column):
         return self.band(lambda run: run.shear(column) if run.has(column) else None)

@@ -7,7 +7,7 @@ import traceback
 
 import numpy as np
 
-from . import ensemble, figures_bed, figures_series, html, style
+from . import ensemble, figures_bed, figures_series, figures_sweep, html, style
 
 # name, title, caption, function, whether it takes all run sets (else the main set's first run)
 FIGURES = [
@@ -34,6 +34,13 @@ FIGURES = [
      "Upper-box sum (left axis) with the shear force on the upper box's right wall, the "
      "Love-Weber estimate sigma_xx times the upper bed's height and the force carried across "
      "the shear plane (right axis).", figures_series.fig9, True),
+    ("stress", "Shear stress three ways",
+     "The paper's wall force (normal force on the upper box's right wall), the total horizontal "
+     "force of the grains on the upper box and the force carried across the shear plane by the "
+     "contacts that cross it, each over the box width, with the Love-Weber sigma_xy of the upper "
+     "window: how they differ is the paper's open question. A run without the *_Pa columns has "
+     "them derived from the force columns (named in the title).",
+     figures_sweep.stress_three_ways_sets, True),
     ("surface", "Free surface profiles",
      "Free surface at 0, 2 mm and the end of shear: the paper's Figs 3b-d as profiles.",
      figures_bed.surface_profiles, False),

@@ -15,7 +15,8 @@ import numpy as np
 from . import synthetic
 from .helpers import TemporaryFolder, png_size
 
-FIGURES = ["fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "surface", "loci", "energy"]
+FIGURES = ["fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "stress", "surface", "loci",
+           "energy"]
 REPORT_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
