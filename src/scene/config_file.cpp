@@ -25,12 +25,6 @@ void apply_override(toml::table& root, const std::string& assignment, Diagnostic
     return;
   }
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  toml::table parsed;
-  try {
-    parsed = toml::parse("value = " + text);
-  } catch (const toml::parse_error&) {
-    parsed = toml::table{{"value", text}};  // a bare word: a string
-  }
   // Walk to the parent, creating tables as needed.
   std::vector<std::string> parts;
   for (std::size_t start = 0;;) {
@@ -62,7 +56,23 @@ void apply_override(toml::table& root, const std::string& assignment, Diagnostic
     d.add({"--set", 0, path, "does not name a key of a table"});
     return;
   }
-  parent->insert_or_assign(parts.back(), *parsed.get("value"));
+  // The value is parsed as if it stood on the line of the key it replaces (or of its table), with
+  // "--set ..." as its source, so that a problem with it names that line and the override.
+  const toml::node* old = parent->get(parts.back());
+  const auto line = (old ? old->source() : parent->source()).begin.line;
+  const std::string source = "--set " + assignment;
+  toml::table parsed;
+  const std::string before(line > 1 ? std::size_t(line - 1) : 0, '\n');
+  try {
+    parsed = toml::parse(before + "value = " + text, std::string_view(source));
+  } catch (const toml::parse_error&) {
+    try {  // a bare word: a string
+      parsed = toml::parse(before + "value = '" + text + "'", std::string_view(source));
+    } catch (const toml::parse_error&) {
+      parsed = toml::table{{"value", text}};
+    }
+  }
+  parsed.get("value")->visit([&](auto&& value) { parent->insert_or_assign(parts.back(), std::move(value)); });
 }
 
 }  // namespace shearbox

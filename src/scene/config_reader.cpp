@@ -10,6 +10,7 @@ namespace {
 std::string show(const toml::node& node) {
   std::ostringstream out;
   if (const auto* s = node.as_string()) return "\"" + s->get() + "\"";
+  if (const auto* f = node.as_floating_point()) return fmt::format("{}", f->get());  // shortest exact
   node.visit([&](auto&& n) { out << n; });
   return out.str();
 }
@@ -44,13 +45,24 @@ ConfigTable::ConfigTable(const toml::table& table, std::string path, std::string
                          toml::table& resolved)
     : table_(table), path_(std::move(path)), file_(std::move(file)), diagnostics_(diagnostics), resolved_(resolved) {}
 
+// The node of `key`, or of the array `key` is an element of ("region[2]").
+static const toml::node* node_of(const toml::table& table, const std::string& key) {
+  if (const toml::node* n = table.get(key)) return n;
+  return table.get(key.substr(0, key.find('[')));
+}
+
 std::int64_t ConfigTable::line_of(const std::string& key) const {
-  if (const toml::node* n = table_.get(key)) return n->source().begin.line;
+  if (const toml::node* n = node_of(table_, key)) return n->source().begin.line;
   return table_.source().begin.line;
 }
 
 void ConfigTable::error(const std::string& key, const std::string& message) {
-  diagnostics_.add({file_, line_of(key), key_path(key), message});
+  // A value given on the command line says so (apply_override makes "--set ..." its source).
+  std::string from;
+  if (const toml::node* n = node_of(table_, key))
+    if (const auto& source = n->source().path; source && source->starts_with("--set "))
+      from = " (given by " + *source + ")";
+  diagnostics_.add({file_, line_of(key), key_path(key), message + from});
 }
 
 const toml::node* ConfigTable::fetch(const std::string& key) {
@@ -298,8 +310,7 @@ void ConfigTable::finish() {
     const std::string key(k.str());
     if (asked_.count(key)) continue;
     const std::string near = closest_name(key, known);
-    diagnostics_.add({file_, v.source().begin.line, key_path(key),
-                      "is not a known key" + (near.empty() ? std::string(" here") : " (did you mean '" + near + "'?)")});
+    error(key, "is not a known key" + (near.empty() ? std::string(" here") : " (did you mean '" + near + "'?)"));
   }
 }
 

@@ -118,6 +118,7 @@ void read_materials(ConfigTable& root, Scene& scene) {
     Material mat;
     mat.name = m.required_text("name");
     mat.density = m.number("density", 0.0, Range::non_negative());
+    mat.line = m.line_of("density");
     for (const Material& other : scene.materials)
       if (other.name == mat.name) m.error("name", fmt::format("\"{}\" names two materials", mat.name));
     scene.materials.push_back(mat);
@@ -148,6 +149,7 @@ void read_grains(ConfigTable& root, Scene& scene) {
     if (!scene.materials.empty() && !(density > 0.0))
       t.error("material", fmt::format("material \"{}\" has density {:g}: grains need a density greater than 0",
                                       scene.materials[material].name, density));
+    scene.grain_sources.push_back({scene.grains.size(), t.path(), t.line_of(kind == "single" ? "position" : "kind")});
     // Each generated set draws from its own stream, so adding a set does not move the others.
     Random rng(scene.seed * 1000003ull + set_index++);
     if (kind == "single") {
@@ -170,7 +172,9 @@ void read_grains(ConfigTable& root, Scene& scene) {
         const double spacing = t.required_number("spacing", Range::positive());
         const auto nx = std::size_t(t.required_integer("nx", Range{0, 1e8, true}));
         const auto ny = std::size_t(t.required_integer("ny", Range{0, 1e8, true}));
-        if (spacing < 2.0 * radius.radius * (1.0 + radius.spread))
+        if (double(nx) * double(ny) > 1e8)
+          t.error("ny", fmt::format("nx * ny is {:g} grains, must be at most 1e8", double(nx) * double(ny)));
+        else if (spacing < 2.0 * radius.radius * (1.0 + radius.spread))
           t.error("spacing", fmt::format("is {:g} m, must be at least the largest diameter, {:g} m, or grains overlap",
                                          spacing, 2.0 * radius.radius * (1.0 + radius.spread)));
         add_lattice_grains(scene.grains, lattice == "hex" ? LatticeKind::hex : LatticeKind::square, origin, spacing, nx,
@@ -255,6 +259,21 @@ void check_scene(const Scene& scene, Diagnostics& d) {
   const std::string file = scene.source.string();
   // Overlaps among the grains as given: a hash grid over the largest diameter.
   const Grains& g = scene.grains;
+  const GrainSource unknown{0, "grains", 0};
+  auto source_of = [&](std::uint32_t i) -> const GrainSource& {
+    const auto it = std::upper_bound(scene.grain_sources.begin(), scene.grain_sources.end(), std::size_t(i),
+                                     [](std::size_t k, const GrainSource& s) { return k < s.first; });
+    return it == scene.grain_sources.begin() ? unknown : *(it - 1);
+  };
+  // Grains need a mass: a material they are made of must have a density greater than 0.
+  std::vector<bool> reported_material(scene.materials.size(), false);
+  for (std::uint32_t m : g.material)
+    if (m < scene.materials.size() && !(scene.materials[m].density > 0.0) && !reported_material[m]) {
+      reported_material[m] = true;
+      d.add({file, scene.materials[m].line, fmt::format("materials[{}].density", m),
+             fmt::format("is {:g} for \"{}\", which grains are made of: must be greater than 0", scene.materials[m].density,
+                         scene.materials[m].name)});
+    }
   double r_max = 0.0;
   for (double r : g.radius) r_max = std::max(r_max, r);
   if (g.size() > 0) {
@@ -271,11 +290,15 @@ void check_scene(const Scene& scene, Diagnostics& d) {
             const std::uint32_t j = it->second;
             const double ex = g.pos[j].x - g.pos[i].x, ey = g.pos[j].y - g.pos[i].y;
             const double overlap = g.radius[i] + g.radius[j] - std::sqrt(ex * ex + ey * ey);
-            if (overlap > 1e-9 * (g.radius[i] + g.radius[j]) && reported++ < 10)
-              d.add({file, 0, "grains",
-                     fmt::format("grains {} and {} overlap by {:.3g} m ({:.2g} % of the smaller radius): grains given "
-                                 "by hand must not overlap",
-                                 j, i, overlap, 100.0 * overlap / std::min(g.radius[i], g.radius[j]))});
+            if (overlap > 1e-9 * (g.radius[i] + g.radius[j]) && reported++ < 10) {
+              // Named by the later grain's [[grains]] table, with the line of the other's.
+              const GrainSource& a = source_of(j);
+              const GrainSource& b = source_of(i);
+              d.add({file, b.line, b.key,
+                     fmt::format("grains {} ({}, line {}) and {} overlap by {:.3g} m, {:.3g} % of the smaller radius: "
+                                 "grains given by hand must not overlap (limit 0 m)",
+                                 j, a.key, a.line, i, overlap, 100.0 * overlap / std::min(g.radius[i], g.radius[j]))});
+            }
           }
         }
       grid.emplace(key(cx, cy), i);

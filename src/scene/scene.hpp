@@ -21,6 +21,14 @@ namespace shearbox {
 struct Material {
   std::string name;
   double density = 0.0;  // kg/m^3; grains use it, walls ignore it
+  std::int64_t line = 0; // of its [[materials]] table, for messages
+};
+
+// Where a run of grains came from ([[grains]] table k), for messages about grains given by hand.
+struct GrainSource {
+  std::size_t first = 0;  // index of its first grain
+  std::string key;        // "grains[1]"
+  std::int64_t line = 0;
 };
 
 struct Stage {
@@ -42,6 +50,7 @@ struct Scene {
   std::vector<Material> materials;
   ContactLawTable laws;
   Grains grains;
+  std::vector<GrainSource> grain_sources; // ascending by first; empty for generated scenes
   Walls walls;
   std::vector<std::string> wall_body;     // per wall: the rigid body it moves with
   WorldSettings settings;
