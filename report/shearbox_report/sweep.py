@@ -70,9 +70,9 @@ def _last_quarter(d):
 
 
 def _binned_peak(d, tau, lid_mm):
-    """The largest mean of tau over the 0.1 mm bins of shear, with the mean horizontal and
-    vertical displacements of that bin's rows."""
-    bins = np.floor(d / PEAK_BIN_MM + 1e-9).astype(int)
+    """The largest mean of tau over the 0.1 mm bins of shear, (0, 0.1], (0.1, 0.2], ..., with
+    the mean horizontal and vertical displacements of that bin's rows."""
+    bins = np.ceil(d / PEAK_BIN_MM - 1e-9).astype(int)
     best = None
     for b in np.unique(bins):
         rows = bins == b
@@ -97,6 +97,12 @@ def results_from_series(run, measure=STRESS_MEASURE):
     out["peak"] = {"shear_stress_Pa": peak, "shear_displacement_mm": at_mm,
                    "lid_displacement_mm": lid_at}
     out["residual"] = {"shear_stress_Pa": float(np.mean(tau[window])), "from_mm": lo, "to_mm": hi}
+    for column in ("shear_stress_wall_Pa", "shear_stress_upper_box_Pa", "stress_xy_Pa",
+                   "lid_stress_Pa"):
+        values, _ = stress_values(run, column) if column != "lid_stress_Pa" else (
+            run.shear(column) if run.has(column) else None, column)
+        if values is not None:
+            out["residual"][column] = float(np.mean(values[window]))
     if run.has("normal_stress_plane_Pa"):
         out["normal_stress_plane_Pa"] = float(np.mean(run.shear("normal_stress_plane_Pa")[window]))
     if run.has("inertial_number"):
@@ -137,6 +143,10 @@ def run_row(run, nominal_Pa=None, seed=None, folder=None):
         "residual_shear_stress_Pa": _get(use, "residual", "shear_stress_Pa"),
         "residual_from_mm": _get(use, "residual", "from_mm"),
         "residual_to_mm": _get(use, "residual", "to_mm"),
+        "residual_shear_stress_wall_Pa": _get(use, "residual", "shear_stress_wall_Pa"),
+        "residual_shear_stress_upper_box_Pa": _get(use, "residual", "shear_stress_upper_box_Pa"),
+        "residual_stress_xy_Pa": _get(use, "residual", "stress_xy_Pa"),
+        "residual_lid_stress_Pa": _get(use, "residual", "lid_stress_Pa"),
         "stress_measure": measure,
         "stiffness_number": _get(lid, "stiffness_number"),
         "shear_speed_m_per_s": _get(lid, "shear_speed_m_per_s"),
@@ -147,7 +157,12 @@ def run_row(run, nominal_Pa=None, seed=None, folder=None):
     # A value the summary lacks is taken from the time series rather than left empty.
     for key, path in (("normal_stress_plane_Pa", ("normal_stress_plane_Pa",)),
                       ("inertial_number_max", ("inertial_number_max",)),
-                      ("peak_lid_displacement_mm", ("peak", "lid_displacement_mm"))):
+                      ("peak_lid_displacement_mm", ("peak", "lid_displacement_mm")),
+                      ("residual_shear_stress_wall_Pa", ("residual", "shear_stress_wall_Pa")),
+                      ("residual_shear_stress_upper_box_Pa",
+                       ("residual", "shear_stress_upper_box_Pa")),
+                      ("residual_stress_xy_Pa", ("residual", "stress_xy_Pa")),
+                      ("residual_lid_stress_Pa", ("residual", "lid_stress_Pa"))):
         if row[key] is None:
             row[key] = _get(series, *path)
     sigma = row["normal_stress_plane_Pa"]
@@ -265,7 +280,8 @@ class Sweep:
         """Per nominal stress level: mean and standard deviation over its seeds."""
         keys = ["normal_stress_plane_Pa", "peak_shear_stress_Pa", "peak_shear_displacement_mm",
                 "peak_lid_displacement_mm", "residual_shear_stress_Pa", "peak_stress_ratio",
-                "residual_stress_ratio", "inertial_number_max"]
+                "residual_stress_ratio", "inertial_number_max", "residual_shear_stress_wall_Pa",
+                "residual_shear_stress_upper_box_Pa", "residual_stress_xy_Pa"]
         out = []
         for level in self.levels:
             entry = {"normal_stress_nominal_Pa": level.nominal_Pa, "runs": len(level.rows),
@@ -313,7 +329,8 @@ class Sweep:
         out = {k: row[k] for k in ("dir", "normal_stress_plane_Pa", "peak_shear_stress_Pa",
                                    "peak_shear_displacement_mm", "residual_shear_stress_Pa",
                                    "peak_stress_ratio", "residual_stress_ratio", "source",
-                                   "stress_measure")}
+                                   "stress_measure", "residual_shear_stress_wall_Pa",
+                                   "residual_shear_stress_upper_box_Pa", "residual_stress_xy_Pa")}
         sigma = row["normal_stress_plane_Pa"]
         for kind in ("peak", "residual"):
             fit = (fits or {}).get(("plane", kind))
@@ -343,12 +360,24 @@ class Sweep:
                                 "residual": fits.get(("nominal", "residual")),
                                 "note": "the same fit against the lid's nominal stress: the "
                                         "upper bed's weight less the walls' friction ends up "
-                                        "in c, a cohesion that is not there"},
+                                        "in c, a cohesion that is not there; weight_term_Pa is "
+                                        "the mean of sigma plane - sigma nominal over the runs, "
+                                        "expected_c_*_Pa = c + tan(phi) weight_term_Pa of the "
+                                        "plane fit"},
             "levels": self.level_means(),
             "runs": self.rows,
             "missing_runs": self.missing,
             "self_weight": self.self_weight_summary(fits),
         }
+        gaps = [r["normal_stress_plane_Pa"] - r["normal_stress_nominal_Pa"] for r in self.rows
+                if r["normal_stress_plane_Pa"] is not None
+                and r["normal_stress_nominal_Pa"] is not None]
+        weight = float(np.mean(gaps)) if gaps else None
+        doc["against_nominal"]["weight_term_Pa"] = weight
+        for kind in ("peak", "residual"):
+            fit = doc[kind]
+            doc["against_nominal"]["expected_c_%s_Pa" % kind] = (
+                None if fit is None or weight is None else fit["c_Pa"] + fit["tan_phi"] * weight)
         if self.self_weight_dir and self.self_weight is None:
             doc["self_weight_missing"] = self.self_weight_dir
         return doc

@@ -76,9 +76,13 @@ def fit_section(doc):
     rows = fit_rows(doc["peak"], "peak") + fit_rows(doc["residual"], "residual")
     parts.append(table(rows, FIT_HEADER))
     nominal = doc["against_nominal"]
-    parts.append("<h3>The same fit against the lid's nominal stress</h3><p>%s: the intercept "
-                 "below is the weight term (the upper bed's weight less the walls' friction, "
-                 "times tan(phi)), not a property of the material.</p>" % esc(nominal["note"]))
+    weight = nominal.get("weight_term_Pa")
+    parts.append("<h3>The same fit against the lid's nominal stress</h3><p>The plane carries "
+                 "on average %s Pa more than the lid gives (the upper bed's weight less the "
+                 "walls' friction); fitted against the nominal stress this term ends up in the "
+                 "intercept, tan(phi) x %s Pa + c = %s Pa (peak), a cohesion that is not there."
+                 "</p>" % (esc(number(weight)), esc(number(weight)),
+                           esc(number(nominal.get("expected_c_peak_Pa")))))
     parts.append(table(fit_rows(nominal["peak"], "peak, against nominal")
                        + fit_rows(nominal["residual"], "residual, against nominal"), FIT_HEADER))
     return "\n".join(parts)
@@ -104,6 +108,13 @@ LEVEL_COLUMNS = [
     ("residual_shear_stress_Pa", "residual tau (Pa)"), ("peak_stress_ratio", "peak tau/sigma"),
     ("residual_stress_ratio", "residual tau/sigma")]
 
+THREE_WAYS_COLUMNS = [
+    ("normal_stress_nominal_Pa", "sigma nominal (Pa)"),
+    ("residual_shear_stress_wall_Pa", "wall (Pa)"),
+    ("residual_shear_stress_upper_box_Pa", "upper box (Pa)"),
+    ("residual_shear_stress_Pa", "plane (Pa)"),
+    ("residual_stress_xy_Pa", "Love-Weber sigma_xy (Pa)")]
+
 RUN_COLUMNS = [
     ("dir", "run"), ("normal_stress_nominal_Pa", "sigma nominal (Pa)"), ("seed", "seed"),
     ("normal_stress_plane_Pa", "sigma plane (Pa)"), ("peak_shear_stress_Pa", "peak tau (Pa)"),
@@ -125,6 +136,13 @@ def tables_section(doc):
     parts = ["<h2>Per stress level (mean +/- sample s.d. over the seeds)</h2>",
              table([[_level_cell(level, k) for k, _ in LEVEL_COLUMNS] for level in doc["levels"]],
                    [h for _, h in LEVEL_COLUMNS]),
+             "<h2>The shear stress three ways (residual window, mean over the seeds)</h2>",
+             "<p>The paper's wall force over the width, the total horizontal force of the grains "
+             "on the upper box over the width, and the force carried across the shear plane by "
+             "the contacts that cross it over the width, with the Love-Weber sigma_xy of the "
+             "upper window. The fit uses the plane's.</p>",
+             table([[_level_cell(level, k) for k, _ in THREE_WAYS_COLUMNS]
+                    for level in doc["levels"]], [h for _, h in THREE_WAYS_COLUMNS]),
              "<h2>Per run (as a direct-shear test report gives them)</h2>",
              "<p>Peak: the largest mean of the stress measure over each 0.1 mm of shear, with the "
              "horizontal (lower box) and vertical (lid) displacements at which it occurs; "

@@ -63,11 +63,11 @@ def _write_series(path, header, rows):
             handle.write(",".join(row) + "\n")
 
 
-def _shear_results(d, tau, lid_m, sigma_plane, inertial):
-    """docs/outputs.md's rule, written independently of the package: peak = largest mean over
-    the 0.1 mm bins (its rows' mean displacements), residual and sigma = means over the last
-    quarter of the shear."""
-    bins = np.floor(d / 0.1 + 1e-9).astype(int)
+def _shear_results(d, tau, lid_m, sigma_plane, inertial, columns):
+    """docs/outputs.md's rule (as src/scenarios/shear_results.cpp applies it), written
+    independently of the package: peak = largest mean over the 0.1 mm bins (its rows' mean
+    displacements), residual and sigma = means over the last quarter of the shear."""
+    bins = np.ceil(d / 0.1 - 1e-9).astype(int)       # (0, 0.1], (0.1, 0.2], ...
     best = None
     for b in np.unique(bins):
         rows = bins == b
@@ -80,7 +80,11 @@ def _shear_results(d, tau, lid_m, sigma_plane, inertial):
         "peak": {"shear_stress_Pa": float(best[0]), "shear_displacement_mm": float(best[1]),
                  "lid_displacement_mm": float(best[2])},
         "residual": {"shear_stress_Pa": float(tau[window].mean()), "from_mm": float(lo),
-                     "to_mm": float(d[-1])},
+                     "to_mm": float(d[-1]),
+                     "shear_stress_wall_Pa": float(columns["shear_stress_wall_Pa"][window].mean()),
+                     "shear_stress_upper_box_Pa":
+                         float(columns["shear_stress_upper_box_Pa"][window].mean()),
+                     "lid_stress_Pa": float(columns["lid_stress_Pa"][window].mean())},
         "normal_stress_plane_Pa": float(sigma_plane[window].mean()),
         "stress_measure": "shear_stress_plane_Pa",
         "inertial_number_max": float(inertial.max()),
@@ -145,7 +149,8 @@ def write_lid_run(path, nominal_Pa, seed, p, lid=True, summary_results=True):
                           "stiffness_number": kn / nominal_Pa, "dt_s": 1.4e-5,
                           "shear_speed_m_per_s": 0.005}
     if summary_results:
-        summary["shear_results"] = _shear_results(d, tau, lid_m, sigma_series, inertial)
+        summary["shear_results"] = _shear_results(d, tau, lid_m, sigma_series, inertial,
+                                                  columns)
     with open(os.path.join(path, "summary.json"), "w") as handle:
         json.dump(summary, handle, indent=2)
     return {"sigma_plane_Pa": sigma_plane, "peak_Pa": peak, "residual_Pa": residual}
