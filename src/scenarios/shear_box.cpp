@@ -1,5 +1,6 @@
 #include "scenarios/shear_box.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -27,6 +28,20 @@ ShearBoxSpec read_shear_box(ConfigTable& t) {
   s.shear_speed = t.number("shear_speed", s.shear_speed, Range::positive());
   s.shear_distance = t.number("shear_distance", s.shear_distance, Range::non_negative());
   s.layer_thickness = t.number("layer_thickness", s.layer_thickness, Range::positive());
+  if (auto lid = t.table("lid")) {
+    const std::string mode = lid->text("mode", "none", {"none", "stress", "height"});
+    s.lid.mode = mode == "stress" ? LidSpec::Mode::stress : mode == "height" ? LidSpec::Mode::height : LidSpec::Mode::none;
+    s.lid.normal_stress = lid->number("normal_stress", 0.0, Range::non_negative());
+    s.lid.loading_time = lid->number("loading_time", s.lid.loading_time, Range::positive());
+    s.lid.stiffness_number = lid->number("stiffness_number", s.lid.stiffness_number, Range::positive());
+    s.lid.scale_stiffness = lid->boolean("scale_stiffness", s.lid.scale_stiffness);
+    s.lid.servo_gain = lid->number("servo_gain", s.lid.servo_gain, Range{0.0, 1.0, true});
+    s.lid.max_speed = lid->number("max_speed", s.lid.max_speed, Range::positive());
+    if (s.lid.mode != LidSpec::Mode::none && !(s.lid.normal_stress > 0.0))
+      lid->error("normal_stress", fmt::format("is {:g} Pa: a lid in mode \"{}\" needs a normal stress greater than 0 Pa",
+                                              s.lid.normal_stress, mode));
+    lid->finish();
+  }
   if (auto r = t.table("record")) {
     s.record_displacement = r->number("displacement_interval", s.record_displacement, Range::positive());
     s.record_time = r->number("time_interval", s.record_time, Range::positive());
@@ -85,6 +100,8 @@ ShearBoxWalls build_shear_box(const ShearBoxSpec& s, Scene& scene, ConfigTable& 
   }
   w.upper_left = add("upper_left", {0, P}, {0, H}, "upper_box");
   w.upper_right = add("upper_right", {W, P}, {W, H}, "upper_box");
+  // The lid waits at the top of the box; the run lowers it onto the bed after consolidation.
+  if (s.lid.mode != LidSpec::Mode::none) w.lid = add("lid", {0, H}, {W, H}, "lid");
 
   if (!scene.materials.empty()) {
     Random rng(scene.seed);
@@ -95,9 +112,34 @@ ShearBoxWalls build_shear_box(const ShearBoxSpec& s, Scene& scene, ConfigTable& 
       table.error("grain_count", fmt::format("is {}, but only {} grains could be placed at random without overlap", s.grain_count, placed));
   }
   scene.stages.push_back(Stage{"consolidation", s.consolidation, {}});
+  if (s.lid.mode != LidSpec::Mode::none) scene.stages.push_back(Stage{"loading", s.lid.loading_time, {}});
   if (s.shear_distance > 0.0)
     scene.stages.push_back(Stage{"shear", s.shear_distance / s.shear_speed, {{"lower_box", {s.direction * s.shear_speed, 0.0}}}});
   return w;
+}
+
+void scale_for_load(ShearBoxSpec& spec, Scene& scene) {
+  // A stress sigma overlaps grains by about sigma L / kn of their diameter (L = 1 m deep): keep
+  // kn/(sigma L) >= stiffness_number by one factor on every stiffness, the dashpots by its square
+  // root (same damping ratios) and the step by its inverse square root (same omega dt).
+  double kn_min = INFINITY;
+  for (std::size_t a = 0; a < scene.materials.size(); ++a)
+    for (std::size_t b = 0; b < scene.materials.size(); ++b)
+      if (scene.laws.has(a, b) && scene.laws.get(a, b).kn > 0.0) kn_min = std::min(kn_min, scene.laws.get(a, b).kn);
+  const double factor = std::max(1.0, spec.lid.stiffness_number * spec.lid.normal_stress * 1.0 / kn_min);
+  spec.lid.stiffness_scale = factor;
+  if (factor == 1.0) return;
+  for (std::size_t a = 0; a < scene.materials.size(); ++a)
+    for (std::size_t b = a; b < scene.materials.size(); ++b)
+      if (scene.laws.has(a, b)) {
+        ContactLaw law = scene.laws.get(a, b);
+        law.kn *= factor;
+        law.ks *= factor;
+        law.eta_n *= std::sqrt(factor);
+        law.eta_s *= std::sqrt(factor);
+        scene.laws.set(a, b, law);
+      }
+  scene.settings.dt /= std::sqrt(factor);
 }
 
 ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
@@ -114,6 +156,8 @@ ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vecto
   read_materials(root, scene);
   auto box = root.table("shear_box");
   out.spec = read_shear_box(*box);
+  if (d.empty() && out.spec.lid.mode != LidSpec::Mode::none && out.spec.lid.scale_stiffness)
+    scale_for_load(out.spec, scene);
   for (const std::string* name : {&out.spec.grain_material, &out.spec.wall_material}) {
     bool known = false;
     for (const Material& m : scene.materials) known |= m.name == *name;

@@ -8,6 +8,7 @@
 //   0  |  +----------------------+      lower box: floor and walls up to P; moves in +x (or -x)
 //         0                      W
 #include <cstdint>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,20 @@
 #include "scene/scene.hpp"
 
 namespace shearbox {
+
+// A loading lid: a rigid horizontal wall on the upper bed, moved only vertically by a servo.
+struct LidSpec {
+  enum class Mode { none, stress, height };
+  Mode mode = Mode::none;          // stress: holds normal_stress; height: holds the height reached
+  double normal_stress = 0.0;      // Pa, the target (the lid's force over the box width)
+  double loading_time = 0.3;       // s between consolidation and shear, the lid pressing down
+  double stiffness_number = 1000;  // keep kn/(sigma L) at least this by scaling every stiffness
+  bool scale_stiffness = true;
+  double servo_gain = 0.5;         // at most this fraction of the force error is corrected a step (< 1)
+  double max_speed = 0.05;         // m/s, the lid's speed limit
+  // Set when the scene is built: how the constants were scaled (1: not).
+  double stiffness_scale = 1.0;
+};
 
 struct ShearBoxSpec {
   double width = 0.060;          // m, inner width W
@@ -40,6 +55,7 @@ struct ShearBoxSpec {
   double failure_every = 1e-5;        // m between the dense ones
   double failure_window = 2e-4;       // m: the drop of the critical failure is sought within this
   std::size_t fast_sample_every = 10; // steps between samples of the fastest grains
+  LidSpec lid;
 
   double diameter() const { return 2.0 * radius; }
 };
@@ -47,6 +63,7 @@ struct ShearBoxSpec {
 // Wall indices of the box in the scene.
 struct ShearBoxWalls {
   std::size_t floor, lower_left, lower_right, lower_lip, upper_left, upper_right, upper_lip;
+  std::size_t lid = SIZE_MAX;  // SIZE_MAX: no lid
 };
 
 struct ShearBoxScene {
@@ -60,6 +77,9 @@ ShearBoxSpec read_shear_box(ConfigTable& table);
 
 // Builds walls, grains (seeded random placement without overlap) and the two stages.
 ShearBoxWalls build_shear_box(const ShearBoxSpec& spec, Scene& scene, ConfigTable& table);
+
+// Scales every stiffness (dashpots and step to match) so that kn/(sigma L) >= stiffness_number.
+void scale_for_load(ShearBoxSpec& spec, Scene& scene);
 
 // Reads a shear-box configuration file with --set overrides.
 ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vector<std::string>& overrides);

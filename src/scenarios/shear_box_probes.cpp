@@ -43,7 +43,9 @@ std::vector<std::string> ShearBoxProbes::columns() const {
   const std::vector<std::string> energy = energy_budget_columns();
   c.insert(c.end(), energy.begin() + 1, energy.end());  // without its time_s
   for (const char* s : {"inertial_number", "shear_zone_width_m", "fast_speed_p95_m_per_s", "fast_centroid_x_m",
-                        "fast_centroid_y_m", "crossed_down", "crossed_up"})
+                        "fast_centroid_y_m", "crossed_down", "crossed_up", "lid_y_m", "lid_displacement_m", "lid_force_N_per_m",
+                        "lid_stress_Pa", "shear_stress_wall_Pa", "shear_stress_upper_box_Pa", "shear_stress_plane_Pa",
+                        "normal_stress_plane_Pa"})
     c.push_back(s);
   return c;
 }
@@ -60,6 +62,7 @@ void ShearBoxProbes::begin_shear(const World& world) {
   budget_.end_stage(world);
   budget_.begin_stage(world, "shear");
   shearing_ = true;
+  if (walls_.lid != SIZE_MAX) lid_start_y_ = world.walls()[walls_.lid].a.y;
   const double d = spec_.diameter();
   double lowest = spec_.height;
   for (const SurfacePoint& p : free_surface(world, 0.0, spec_.width, d))
@@ -73,6 +76,10 @@ void ShearBoxProbes::after_step(const World& world) {
   const Walls& walls = world.walls();
   in.shear_force += spec_.direction > 0 ? walls[walls_.upper_right].force.x : -walls[walls_.upper_left].force.x;
   for (std::size_t w = 0; w < walls.size(); ++w) in.wall_force[w] = in.wall_force[w] + walls[w].force;
+  // The upper box holds the lid horizontally: its reaction is the box's.
+  for (std::size_t w : {walls_.upper_left, walls_.upper_right, walls_.upper_lip, walls_.lid})
+    if (w != SIZE_MAX) in.upper_box_x += walls[w].force.x;
+  if (walls_.lid != SIZE_MAX) in.lid_y_force += walls[walls_.lid].force.y;
   in.kinetic += world.kinetic_energy();
 
   const Grains& g = world.grains();
@@ -84,7 +91,11 @@ void ShearBoxProbes::after_step(const World& world) {
     (world.pair_point(k).y > plane ? in.sum_upper : in.sum_lower) += f;
     // The upper bed's momentum balance: membership as the step began (the forces' step).
     const bool up_i = upper_[g.id[pairs.first[k]]], up_j = upper_[g.id[pairs.second[k]]];
-    if (up_i != up_j) in.plane += (up_i ? 1.0 : -1.0) * world.pair_force(k).x;
+    if (up_i != up_j) {
+      const Vec2 f_on_upper = (up_i ? 1.0 : -1.0) * world.pair_force(k);
+      in.plane += f_on_upper.x;
+      in.plane_y += f_on_upper.y;
+    }
   }
   const ContactSet& wc = world.wall_contacts();
   for (std::size_t k = 0; k < wc.size(); ++k) {
@@ -131,7 +142,8 @@ double ShearBoxProbes::inertial_number(const World& world, double& zone_width) c
   if (!shearing_) return 0.0;
   // Mean vx in bands one diameter high over the middle of the box (2 d from the walls), from the
   // floor to the top of the upper window; the zone is where vx goes from 10 % to 90 % of the
-  // box's speed. The pressure at the plane is the upper bed's weight over the width.
+  // box's speed. The pressure at the plane is the upper bed's weight and the lid's load over the
+  // width.
   const double d = spec_.diameter(), v = spec_.direction * spec_.shear_speed;
   const auto profile = velocity_profile(world.grains(), 2.0 * d, spec_.width - 2.0 * d, 0.0, upper_window_.y1, d);
   zone_width = std::max(shear_zone_width(profile, v, 0.0), d);
@@ -142,7 +154,8 @@ double ShearBoxProbes::inertial_number(const World& world, double& zone_width) c
     area += std::numbers::pi * g.radius[i] * g.radius[i];
     if (g.pos[i].y > spec_.shear_plane) weight += std::abs(world.settings().gravity.y) / g.inv_mass[i];
   }
-  const double pressure = weight / spec_.width, density = mass / area;
+  const double lid = walls_.lid != SIZE_MAX ? std::max(0.0, world.walls()[walls_.lid].force.y) : 0.0;
+  const double pressure = (weight + lid) / spec_.width, density = mass / area;
   if (pressure <= 0.0) return 0.0;
   return std::abs(v) / zone_width * d * std::sqrt(density / pressure);
 }
@@ -203,6 +216,18 @@ std::vector<CsvValue> ShearBoxProbes::row(const World& world, const std::string&
   for (double v : {inertial, zone_width, in.fast_p95, in.fast_centroid.x, in.fast_centroid.y}) r.emplace_back(v);
   r.emplace_back(in.crossed_down);
   r.emplace_back(in.crossed_up);
+  const double W = spec_.width, dir = spec_.direction;
+  Stresses& st = last_stresses_;
+  const double lid_y = walls_.lid != SIZE_MAX ? world.walls()[walls_.lid].a.y : 0.0;
+  st.lid_displacement = walls_.lid != SIZE_MAX && shearing_ ? lid_y - lid_start_y_ : 0.0;
+  st.lid = in.lid_y_force / n / W;
+  st.wall = in.shear_force / n / W;
+  st.upper_box = dir * in.upper_box_x / n / W;
+  st.plane = dir * plane / W;
+  st.normal_plane = in.plane_y / n / W;
+  st.inertial = inertial;
+  for (double v : {lid_y, st.lid_displacement, in.lid_y_force / n, st.lid, st.wall, st.upper_box, st.plane, st.normal_plane})
+    r.emplace_back(v);
 
   last_upper_sum_ = in.sum_upper / n;
   last_fast_centroid_ = in.fast_centroid;

@@ -32,6 +32,11 @@ class ShearBoxProbes {
   double balance_residual_sum() const { return balance_abs_residual_; }
   double balance_term_sum() const { return balance_abs_terms_; }
   const Rect& upper_window() const { return upper_window_; }
+  // Stresses of the last row, Pa (docs/outputs.md, shear under normal load).
+  struct Stresses {
+    double wall = 0, upper_box = 0, plane = 0, normal_plane = 0, lid = 0, lid_displacement = 0, inertial = 0;
+  };
+  const Stresses& last_stresses() const { return last_stresses_; }
   EnergyBudget& budget() { return budget_; }
 
  private:
@@ -39,6 +44,7 @@ class ShearBoxProbes {
     std::uint64_t steps = 0;
     double shear_force = 0.0, sum_upper = 0.0, sum_lower = 0.0, kinetic = 0.0;
     double plane = 0.0, left = 0.0, right = 0.0, lips = 0.0, flux = 0.0;
+    double plane_y = 0.0, upper_box_x = 0.0, lid_y_force = 0.0;
     std::vector<Vec2> wall_force;
     std::int64_t crossed_down = 0, crossed_up = 0;
     double fast_p95 = 0.0;
@@ -61,6 +67,8 @@ class ShearBoxProbes {
   double last_upper_sum_ = 0.0;
   Vec2 last_fast_centroid_{};
   double balance_abs_residual_ = 0.0, balance_abs_terms_ = 0.0;
+  double lid_start_y_ = 0.0;
+  Stresses last_stresses_;
 };
 
 // The free surface over the upper box: one column per grain diameter.

@@ -11,6 +11,8 @@
 #include "output/pvd_collection.hpp"
 #include "output/snapshot_writer.hpp"
 #include "scenarios/failure_tracker.hpp"
+#include "scenarios/lid_servo.hpp"
+#include "scenarios/shear_results.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/shear_box_probes.hpp"
@@ -79,19 +81,32 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
   std::vector<std::pair<double, Vec2>> fast_centroids;
 
   const double dt = scene.settings.dt;
-  const Stage& consolidation = scene.stages.at(0);
-  const std::uint64_t consolidation_steps = stage_steps(consolidation, dt);
-  const std::uint64_t shear_steps = scene.stages.size() > 1 ? stage_steps(scene.stages[1], dt) : 0;
-  Progress progress(spec.consolidation + double(shear_steps) * dt, consolidation_steps + shear_steps, options.quiet);
+  const Stage* shear_stage = nullptr;
+  std::uint64_t total_steps = 0;
+  double total_time = 0.0;
+  for (const Stage& st : scene.stages) {
+    total_steps += stage_steps(st, dt);
+    total_time += st.duration;
+    if (st.name == "shear") shear_stage = &st;
+  }
+  Progress progress(total_time, total_steps, options.quiet);
+  std::uint64_t step = 0;
+  LidServo lid(spec, box.walls, scene);
 
-  // Consolidation, recorded by time.
-  apply_stage(world, scene, consolidation);
+  // Consolidation, and loading under the lid if there is one, recorded by time.
   const auto every_time = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_time / dt)));
-  for (std::uint64_t k = 1; k <= consolidation_steps; ++k) {
-    world.step();
-    probes.after_step(world);
-    if (k % every_time == 0 || k == consolidation_steps) series.row(probes.row(world, "consolidation", 0.0));
-    progress.update("consolidation", world.time(), k);
+  for (const Stage& stage : scene.stages) {
+    if (&stage == shear_stage) break;
+    apply_stage(world, scene, stage);
+    if (stage.name == "loading") lid.lower_onto_bed(world);
+    const std::uint64_t n = stage_steps(stage, dt);
+    for (std::uint64_t k = 1; k <= n; ++k) {
+      if (stage.name == "loading") lid.drive(world, true);
+      world.step();
+      probes.after_step(world);
+      if (k % every_time == 0 || k == n) series.row(probes.row(world, stage.name, 0.0));
+      progress.update(stage.name, world.time(), ++step);
+    }
   }
 
   // The layers are counted at the start of shear and painted on the initial state too.
@@ -102,6 +117,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
   probes.begin_shear(world);
 
   // Shear, recorded by displacement; snapshots at the listed displacements and every so often.
+  const std::uint64_t shear_steps = shear_stage ? stage_steps(*shear_stage, dt) : 0;
   std::map<std::uint64_t, std::string> snapshot_steps;
   const double step_shift = spec.shear_speed * dt;
   for (double d = 0.0; d <= spec.shear_distance * (1.0 + 1e-9); d += spec.snapshot_every)
@@ -111,9 +127,11 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
   auto shear_displacement = [&] { return std::abs(world.walls()[box.walls.floor].displacement.x); };
   if (snapshot_steps.count(0)) snapshots.write(world, spec, 0.0, snapshot_steps[0]);
 
-  if (shear_steps > 0) apply_stage(world, scene, scene.stages[1]);
+  if (shear_stage) apply_stage(world, scene, *shear_stage);
   const auto every_shift = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_displacement / step_shift)));
+  ShearResults results(spec);
   for (std::uint64_t k = 1; k <= shear_steps; ++k) {
+    lid.drive(world, spec.lid.mode == LidSpec::Mode::stress);
     world.step();
     probes.after_step(world);
     if (k % every_shift == 0 || k == shear_steps) {
@@ -121,10 +139,11 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
       series.row(probes.row(world, "shear", d));
       failure.add(d, probes.last_upper_sum(), world);
       fast_centroids.emplace_back(d, probes.last_fast_centroid());
+      results.add(d, probes.last_stresses());
     }
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
       snapshots.write(world, spec, shear_displacement(), it->second);
-    progress.update("shear", world.time(), consolidation_steps + k, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
+    progress.update("shear", world.time(), ++step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
   }
   progress.finish();
   probes.budget().end_stage(world);
@@ -179,6 +198,8 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
       {"upper_window_m", {{"x0", window.x0}, {"y0", window.y0}, {"x1", window.x1}, {"y1", window.y1}}},
       {"walls", walls},
       {"critical_failure", critical},
+      {"lid", lid.summary(scene)},
+      {"shear_results", results.summary()},
       {"momentum_balance",
        {{"relative_error", probes.balance_term_sum() > 0 ? probes.balance_residual_sum() / probes.balance_term_sum() : 0.0}}},
       {"energy_budget", probes.budget().summary(world)},

@@ -1,0 +1,29 @@
+#pragma once
+// What a direct-shear test reports (as ASTM D3080 asks): the peak shear stress with the
+// horizontal and vertical displacements at which it occurs, the residual shear stress, and the
+// normal stress actually carried across the shear plane.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box_probes.hpp"
+
+namespace shearbox {
+
+class ShearResults {
+ public:
+  explicit ShearResults(const ShearBoxSpec& spec) : spec_(spec) {}
+  void add(double shear_displacement, const ShearBoxProbes::Stresses& s) {
+    d_.push_back(shear_displacement);
+    rows_.push_back(s);
+  }
+  nlohmann::json summary() const;
+
+ private:
+  const ShearBoxSpec& spec_;
+  std::vector<double> d_;
+  std::vector<ShearBoxProbes::Stresses> rows_;
+};
+
+}  // namespace shearbox
