@@ -147,8 +147,9 @@ void read_grains(ConfigTable& root, Scene& scene) {
     const std::uint32_t material = scene.materials.empty() ? 0 : material_index(scene, t, "material");
     const double density = scene.materials.empty() ? 0.0 : scene.materials[material].density;
     if (!scene.materials.empty() && !(density > 0.0))
-      t.error("material", fmt::format("material \"{}\" has density {:g}: grains need a density greater than 0",
-                                      scene.materials[material].name, density));
+      t.error("material", fmt::format("material \"{}\" has density {:g} (materials[{}].density, line {}): grains need a "
+                                      "density greater than 0",
+                                      scene.materials[material].name, density, material, scene.materials[material].line));
     scene.grain_sources.push_back({scene.grains.size(), t.path(), t.line_of(kind == "single" ? "position" : "kind")});
     // Each generated set draws from its own stream, so adding a set does not move the others.
     Random rng(scene.seed * 1000003ull + set_index++);

@@ -1,0 +1,86 @@
+#pragma once
+// Helpers of the command-line tests: a fresh folder per test, and running the built program.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+namespace shearbox::test {
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// A fresh folder per test, removed afterwards.
+class CliTempDir {
+ public:
+  CliTempDir() {
+    static std::atomic<int> counter{0};
+    path_ = std::filesystem::temp_directory_path() / fmt::format("shearbox_cli_{}_{}", ::getpid(), counter++);
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~CliTempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  CliTempDir(const CliTempDir&) = delete;
+  CliTempDir& operator=(const CliTempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct ProgramResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+inline std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs the built program with `args` in folder `cwd`.
+inline ProgramResult run_program(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
+  const std::filesystem::path log = cwd / fmt::format("program_{}.log", ::getpid());
+  std::string cmd = "cd " + shell_quote(cwd.string()) + " && " + shell_quote(SHEARBOX_BINARY);
+  for (const std::string& a : args) cmd += " " + shell_quote(a);
+  cmd += " > " + shell_quote(log.string()) + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ProgramResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.output = read_text(log);
+  std::filesystem::remove(log);
+  return r;
+}
+
+// 1-based number of the first line of `text` that holds `needle` (0 if none).
+inline int line_holding(const std::string& text, const std::string& needle) {
+  std::istringstream in(text);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.find(needle) != std::string::npos) return n;
+  }
+  return 0;
+}
+
+}  // namespace shearbox::test
