@@ -31,16 +31,17 @@ def _fit_text(fit, name):
 
 def _draw_plane(ax, sw, fits, against):
     """Points, lines and CI bands of one panel: x the plane-carried or the nominal stress."""
-    key = "normal_stress_plane_Pa" if against == "plane" else "normal_stress_nominal_Pa"
-    xs = [r[key] for r in sw.rows]
+    def sigma_of(row, kind):
+        return sw.sigma_of(row, kind) if against == "plane" else row["normal_stress_nominal_Pa"]
+
+    xs = [sigma_of(r, kind) for r in sw.rows + (sw.self_weight_rows if against == "plane" else [])
+          for kind in ("peak", "residual")]
     x_max = max([x for x in xs if x is not None] + [1.0])
-    if sw.self_weight_row is not None and against == "plane" and \
-            sw.self_weight_row["normal_stress_plane_Pa"] is not None:
-        x_max = max(x_max, sw.self_weight_row["normal_stress_plane_Pa"])
     grid = np.linspace(0.0, 1.08 * x_max, 200)
     for kind, colour, marker, fill in (("peak", PEAK_COLOUR, "o", PEAK_COLOUR),
                                        ("residual", RESIDUAL_COLOUR, "s", "none")):
-        x = np.array([r[key] if r[key] is not None else np.nan for r in sw.rows], dtype=float)
+        x = np.array([sigma_of(r, kind) if sigma_of(r, kind) is not None else np.nan
+                      for r in sw.rows], dtype=float)
         y = np.array([r["%s_shear_stress_Pa" % kind] if r["%s_shear_stress_Pa" % kind] is not None
                       else np.nan for r in sw.rows], dtype=float)
         ax.plot(x / 1e3, y / 1e3, ls="none", marker=marker, ms=5, mfc=fill, mec=colour,
@@ -53,14 +54,15 @@ def _draw_plane(ax, sw, fits, against):
         if low is not None:
             ax.fill_between(grid / 1e3, low / 1e3, high / 1e3, color=colour, alpha=0.15, lw=0,
                             label="95 %% confidence band of the %s line" % kind)
-    row = sw.self_weight_row
-    if row is not None and against == "plane" and row["normal_stress_plane_Pa"] is not None:
+    if against == "plane":
         for kind, fill in (("peak", SELF_WEIGHT_COLOUR), ("residual", "none")):
-            tau = row["%s_shear_stress_Pa" % kind]
-            if tau is not None:
-                ax.plot([row["normal_stress_plane_Pa"] / 1e3], [tau / 1e3], ls="none", marker="*",
-                        ms=13, mfc=fill, mec=SELF_WEIGHT_COLOUR,
-                        label="self-weight case (%s), no lid" % kind)
+            points = [(sigma_of(r, kind), r["%s_shear_stress_Pa" % kind])
+                      for r in sw.self_weight_rows]
+            points = [(x, y) for x, y in points if x is not None and y is not None]
+            if points:
+                x, y = np.array(points, dtype=float).T
+                ax.plot(x / 1e3, y / 1e3, ls="none", marker="*", ms=13, mfc=fill,
+                        mec=SELF_WEIGHT_COLOUR, label="self-weight case (%s), no lid" % kind)
     ax.set_xlim(0, grid[-1] / 1e3)
     ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]))
     ax.axhline(0, color="#888888", lw=0.6)
@@ -100,8 +102,8 @@ def dilatancy(sw):
         plot_band(axes[1, 0], _level_band(
             level, lambda run: 1e3 * run.shear("lid_displacement_m")
             if run.has("lid_displacement_m") else None), colour, "-", name)
-    if sw.self_weight is not None:
-        plot_band(axes[0, 0], ensemble.band([sw.self_weight],
+    if sw.self_weight_runs:
+        plot_band(axes[0, 0], ensemble.band(sw.self_weight_runs,
                                             lambda run: _kpa(run, sweep.STRESS_MEASURE)),
                   SELF_WEIGHT_COLOUR, "--", "self-weight case (no lid)")
     axes[0, 0].set_ylabel("shear stress across the plane (kPa)")
@@ -134,8 +136,8 @@ def stress_three_ways(sw):
     """Small multiples, one per stress level and one for the self-weight case: the wall's, the
     upper box's and the plane's shear stress with the Love-Weber sigma_xy."""
     panels = [(level.label() + " nominal", level.runs) for level in sw.levels]
-    if sw.self_weight is not None:
-        panels.append(("self-weight case (no lid)", [sw.self_weight]))
+    if sw.self_weight_runs:
+        panels.append(("self-weight case (no lid)", sw.self_weight_runs))
     cols = min(3, max(len(panels), 1))
     rows = int(np.ceil(len(panels) / cols)) if panels else 1
     fig, axes = style.new_figure(4.2 * cols, 3.3 * rows + 0.8, rows, cols, sharex=True)

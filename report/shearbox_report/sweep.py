@@ -16,7 +16,7 @@ import os
 import numpy as np
 from scipy import stats as scipy_stats
 
-from . import results
+from . import ensemble, results
 
 STRESS_MEASURE = "shear_stress_plane_Pa"   # the stress the peak and residual are taken of
 PEAK_BIN_MM = 0.1                          # the peak is the largest mean over each 0.1 mm
@@ -81,6 +81,19 @@ def _binned_peak(d, tau, lid_mm):
             best = (value, float(np.mean(d[rows])),
                     float(np.mean(lid_mm[rows])) if lid_mm is not None else float("nan"))
     return best if best is not None else (float("nan"),) * 3
+
+
+def sigma_at_peak(run, peak_mm):
+    """Mean normal stress carried across the plane over the rows of the 0.1 mm bin that holds
+    the peak (the stress the peak was reached under; it moves in a constant-height test)."""
+    if peak_mm is None or not run.has("normal_stress_plane_Pa"):
+        return None
+    d = run.shear("shear_displacement_mm")
+    bins = np.ceil(d / PEAK_BIN_MM - 1e-9).astype(int)
+    rows = bins == int(np.ceil(peak_mm / PEAK_BIN_MM - 1e-9))
+    if not rows.any():
+        return None
+    return float(np.mean(run.shear("normal_stress_plane_Pa")[rows]))
 
 
 def results_from_series(run, measure=STRESS_MEASURE):
@@ -165,12 +178,27 @@ def run_row(run, nominal_Pa=None, seed=None, folder=None):
                       ("residual_lid_stress_Pa", ("residual", "lid_stress_Pa"))):
         if row[key] is None:
             row[key] = _get(series, *path)
+    row["normal_stress_plane_at_peak_Pa"] = sigma_at_peak(run, row["peak_shear_displacement_mm"])
     sigma = row["normal_stress_plane_Pa"]
     for kind in ("peak", "residual"):
         tau = row["%s_shear_stress_Pa" % kind]
         row["%s_stress_ratio" % kind] = (tau / sigma if tau is not None and sigma else None)
     row["from_series"] = {k: v for k, v in series.items() if k != "stress_measure"}
     return row
+
+
+def mean_row(rows, folder):
+    """Several rows (the seeds of one case) as one: numbers averaged, the rest from the first."""
+    out = {}
+    for key, value in rows[0].items():
+        values = [r[key] for r in rows]
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+            out[key] = float(np.mean(values))
+        else:
+            out[key] = value
+    out["dir"] = folder
+    out["seeds"] = len(rows)
+    return out
 
 
 # --- the fit -------------------------------------------------------------------------------------
@@ -267,18 +295,42 @@ class Sweep:
             keep = [k for k, r in enumerate(self.rows) if r["normal_stress_nominal_Pa"] == nominal]
             self.levels.append(Level(nominal, [self.runs[k] for k in keep],
                                      [self.rows[k] for k in keep]))
-        self.self_weight = None
+        # The self-weight case: one run, or the seed_N runs of an ensemble (their mean).
+        self.self_weight_runs, self.self_weight_rows = [], []
         self.self_weight_row = None
         self.self_weight_dir = self.spec.get("self_weight")
         if self.self_weight_dir:
             folder = os.path.normpath(os.path.join(self.path, self.self_weight_dir))
-            if results.is_run(folder):
-                self.self_weight = results.Run(folder)
-                self.self_weight_row = run_row(self.self_weight, 0.0, None, self.self_weight_dir)
+            seeds = ensemble.seed_folders(folder) if os.path.isdir(folder) else []
+            folders = seeds or ([folder] if results.is_run(folder) else [])
+            for k, path in enumerate(folders):
+                run = results.Run(path)
+                name = (os.path.join(self.self_weight_dir, os.path.basename(path)) if seeds
+                        else self.self_weight_dir)
+                self.self_weight_runs.append(run)
+                self.self_weight_rows.append(run_row(run, 0.0, k + 1 if seeds else None, name))
+            if self.self_weight_rows:
+                self.self_weight_row = mean_row(self.self_weight_rows, self.self_weight_dir)
+
+    @property
+    def constant_height(self):
+        """True when some run holds the lid's height (its normal stress moves during shear)."""
+        return any(r["lid_mode"] not in (None, "stress") for r in self.rows)
+
+    def sigma_key(self, kind):
+        """The normal stress a peak or residual is fitted against: the plane-carried stress over
+        the residual window (docs/outputs.md); for the peak of a constant-height series, the
+        plane-carried stress over the peak's 0.1 mm bin, since there sigma moves with shear."""
+        if kind == "peak" and self.constant_height:
+            return "normal_stress_plane_at_peak_Pa"
+        return "normal_stress_plane_Pa"
+
+    def sigma_of(self, row, kind):
+        return row.get(self.sigma_key(kind))
 
     def level_means(self):
         """Per nominal stress level: mean and standard deviation over its seeds."""
-        keys = ["normal_stress_plane_Pa", "peak_shear_stress_Pa", "peak_shear_displacement_mm",
+        keys = ["normal_stress_plane_Pa", "normal_stress_plane_at_peak_Pa", "peak_shear_stress_Pa", "peak_shear_displacement_mm",
                 "peak_lid_displacement_mm", "residual_shear_stress_Pa", "peak_stress_ratio",
                 "residual_stress_ratio", "inertial_number_max", "residual_shear_stress_wall_Pa",
                 "residual_shear_stress_upper_box_Pa", "residual_stress_xy_Pa"]
@@ -305,10 +357,13 @@ class Sweep:
                           % (len(levels), "" if len(levels) == 1 else "s",
                              ", ".join("%g kPa" % (v / 1e3) for v in levels) or "none"))
         out = {}
-        for against, key in (("plane", "normal_stress_plane_Pa"),
-                             ("nominal", "normal_stress_nominal_Pa")):
+        for against in ("plane", "nominal", "plane_at_peak"):
             for kind in ("peak", "residual"):
-                sigma = [r[key] if r[key] is not None else np.nan for r in self.rows]
+                if against == "plane_at_peak" and kind == "residual":
+                    continue
+                key = {"plane": self.sigma_key(kind), "nominal": "normal_stress_nominal_Pa",
+                       "plane_at_peak": "normal_stress_plane_at_peak_Pa"}[against]
+                sigma = [r.get(key) if r.get(key) is not None else np.nan for r in self.rows]
                 tau = [r["%s_shear_stress_Pa" % kind] if r["%s_shear_stress_Pa" % kind] is not None
                        else np.nan for r in self.rows]
                 fit = coulomb_fit(sigma, tau)
@@ -326,15 +381,16 @@ class Sweep:
         row = self.self_weight_row
         if row is None:
             return None
-        out = {k: row[k] for k in ("dir", "normal_stress_plane_Pa", "peak_shear_stress_Pa",
+        out = {k: row.get(k) for k in ("dir", "seeds", "normal_stress_plane_Pa",
+                                       "normal_stress_plane_at_peak_Pa", "peak_shear_stress_Pa",
                                    "peak_shear_displacement_mm", "residual_shear_stress_Pa",
                                    "peak_stress_ratio", "residual_stress_ratio", "source",
                                    "stress_measure", "residual_shear_stress_wall_Pa",
                                    "residual_shear_stress_upper_box_Pa", "residual_stress_xy_Pa")}
-        sigma = row["normal_stress_plane_Pa"]
         for kind in ("peak", "residual"):
             fit = (fits or {}).get(("plane", kind))
             tau = row["%s_shear_stress_Pa" % kind]
+            sigma = self.sigma_of(row, kind)
             if fit is None or sigma is None:
                 continue
             predicted = fit["c_Pa"] + fit["tan_phi"] * sigma
@@ -353,6 +409,9 @@ class Sweep:
             "stress_measure": sorted({r["stress_measure"] for r in self.rows}) or [STRESS_MEASURE],
             "sigma": "normal_stress_plane_Pa: the normal stress carried across the shear plane by "
                      "the contacts that cross it, mean over the residual window",
+            "sigma_key": {"peak": self.sigma_key("peak"), "residual": self.sigma_key("residual")},
+            "constant_height": self.constant_height,
+            "peak_sigma_at_peak": fits.get(("plane_at_peak", "peak")),
             "confidence": CONFIDENCE,
             "fit": reason is None, "reason": reason,
             "peak": fits.get(("plane", "peak")), "residual": fits.get(("plane", "residual")),
@@ -378,6 +437,6 @@ class Sweep:
             fit = doc[kind]
             doc["against_nominal"]["expected_c_%s_Pa" % kind] = (
                 None if fit is None or weight is None else fit["c_Pa"] + fit["tan_phi"] * weight)
-        if self.self_weight_dir and self.self_weight is None:
+        if self.self_weight_dir and not self.self_weight_runs:
             doc["self_weight_missing"] = self.self_weight_dir
         return doc

@@ -74,7 +74,15 @@ def fit_section(doc):
         "with n - 2 degrees of freedom. Dry, cohesionless disks should give a c whose interval "
         "contains 0.</p>" % esc(", ".join(doc["stress_measure"])))
     rows = fit_rows(doc["peak"], "peak") + fit_rows(doc["residual"], "residual")
+    if doc["sigma_key"]["peak"] == "normal_stress_plane_Pa":
+        rows += fit_rows(doc.get("peak_sigma_at_peak"),
+                         "check: peak against sigma over the peak's 0.1 mm bin")
     parts.append(table(rows, FIT_HEADER))
+    if doc["constant_height"]:
+        parts.append("<p>The series holds the lid's height in some runs (its normal stress "
+                     "moves with shear): the peak is fitted against the plane-carried stress "
+                     "over the peak's 0.1 mm bin, the residual against its mean over the "
+                     "residual window.</p>")
     nominal = doc["against_nominal"]
     weight = nominal.get("weight_term_Pa")
     parts.append("<h3>The same fit against the lid's nominal stress</h3><p>The plane carries "
@@ -116,9 +124,11 @@ THREE_WAYS_COLUMNS = [
     ("residual_stress_xy_Pa", "Love-Weber sigma_xy (Pa)")]
 
 RUN_COLUMNS = [
-    ("dir", "run"), ("normal_stress_nominal_Pa", "sigma nominal (Pa)"), ("seed", "seed"),
-    ("normal_stress_plane_Pa", "sigma plane (Pa)"), ("peak_shear_stress_Pa", "peak tau (Pa)"),
-    ("peak_shear_displacement_mm", "peak at dx (mm)"),
+    ("dir", "run"), ("lid_mode", "lid"), ("normal_stress_nominal_Pa", "sigma nominal (Pa)"),
+    ("seed", "seed"),
+    ("normal_stress_plane_Pa", "sigma plane (Pa)"),
+    ("normal_stress_plane_at_peak_Pa", "sigma plane at peak (Pa)"),
+    ("peak_shear_stress_Pa", "peak tau (Pa)"), ("peak_shear_displacement_mm", "peak at dx (mm)"),
     ("peak_lid_displacement_mm", "peak at dy (mm)"),
     ("residual_shear_stress_Pa", "residual tau (Pa)"), ("residual_from_mm", "residual from (mm)"),
     ("residual_to_mm", "to (mm)"), ("stiffness_number", "kn/(sigma L)"),

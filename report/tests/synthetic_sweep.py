@@ -29,6 +29,9 @@ DEFAULTS = dict(
     peak_mm=1.2,
     shear_mm=4.0,
     self_weight=True,          # write ../paper (no lid, no shear_results) and name it
+    self_weight_seeds=0,       # > 0: ../paper is an ensemble of seed_1 ... seed_N
+    lid_mode="stress",         # "height": the lid holds its height, sigma rises by
+    height_rise=0.3,           # this fraction over the peak and falls back for the residual
 )
 
 STIFFNESS_SCALE = 50.0
@@ -105,10 +108,15 @@ def write_lid_run(path, nominal_Pa, seed, p, lid=True, summary_results=True):
         summary = json.load(handle)
     width = summary["box"]["width_m"]
     sigma_plane = nominal_Pa + p["weight_Pa"] + rng.normal(0, p["sigma_scatter_Pa"])
-    peak = p["tan_phi_peak"] * sigma_plane * (1 + rng.normal(0, p["tau_scatter"]))
+    height = lid and p["lid_mode"] == "height"
+    # Constant height: sigma follows the shear stress's shape, (1 + rise) x at the peak.
+    rise = p["height_rise"] if height else 0.0
+    peak = (p["tan_phi_peak"] * sigma_plane * (1 + rise)
+            * (1 + rng.normal(0, p["tau_scatter"])))
     residual = p["tan_phi_residual"] * sigma_plane * (1 + rng.normal(0, p["tau_scatter"]))
     tau = _tau_curve(d, peak, residual, p["peak_mm"]) * (1 + rng.normal(0, p["series_noise"], n))
-    sigma_series = sigma_plane * (1 + rng.normal(0, p["series_noise"], n))
+    shape = _tau_curve(d, 1.0, 0.0, p["peak_mm"])
+    sigma_series = sigma_plane * (1 + rise * shape) * (1 + rng.normal(0, p["series_noise"], n))
     lid_m = _dilatancy_m(d, nominal_Pa) if lid else np.zeros(n)
     lid_stress = (nominal_Pa * (1 + rng.normal(0, p["series_noise"], n)) if lid else np.zeros(n))
     inertial = np.full(n, 1e-4) * (1 + 0.1 * rng.random(n))
@@ -144,7 +152,7 @@ def write_lid_run(path, nominal_Pa, seed, p, lid=True, summary_results=True):
     _write_series(os.path.join(path, "timeseries.csv"), header, rows)
     if lid:
         kn = 2e6
-        summary["lid"] = {"mode": "stress", "target_stress_Pa": nominal_Pa,
+        summary["lid"] = {"mode": p["lid_mode"], "target_stress_Pa": nominal_Pa,
                           "stiffness_scale": STIFFNESS_SCALE,
                           "stiffness_number": kn / nominal_Pa, "dt_s": 1.4e-5,
                           "shear_speed_m_per_s": 0.005}
@@ -153,7 +161,8 @@ def write_lid_run(path, nominal_Pa, seed, p, lid=True, summary_results=True):
                                                   columns)
     with open(os.path.join(path, "summary.json"), "w") as handle:
         json.dump(summary, handle, indent=2)
-    return {"sigma_plane_Pa": sigma_plane, "peak_Pa": peak, "residual_Pa": residual}
+    return {"sigma_plane_Pa": sigma_plane, "sigma_at_peak_Pa": sigma_plane * (1 + rise),
+            "peak_Pa": peak, "residual_Pa": residual}
 
 
 def write_sweep(path, **overrides):
@@ -174,7 +183,12 @@ def write_sweep(path, **overrides):
             "seeds": list(p["seeds"]), "runs": runs}
     if p["self_weight"]:
         paper = os.path.join(os.path.dirname(os.path.abspath(path)), "paper")
-        write_lid_run(paper, 0.0, 1, p, lid=False, summary_results=False)
+        if p["self_weight_seeds"]:
+            for seed in range(1, p["self_weight_seeds"] + 1):
+                write_lid_run(os.path.join(paper, "seed_%d" % seed), 0.0, seed, p, lid=False,
+                              summary_results=False)
+        else:
+            write_lid_run(paper, 0.0, 1, p, lid=False, summary_results=False)
         spec["self_weight"] = "../paper"
     with open(os.path.join(path, "sweep.json"), "w") as handle:
         json.dump(spec, handle, indent=2)

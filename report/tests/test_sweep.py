@@ -242,6 +242,46 @@ class SingleLevel(unittest.TestCase):
                                                          name + ".png"))), 300)
 
 
+class ConstantHeightAndEnsembleSelfWeight(unittest.TestCase):
+    """The lid holds its height: sigma rises 30 % over the peak, so the peak is fitted against
+    the stress over the peak's bin; the self-weight case is an ensemble of two seeds."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = TemporaryFolder("sweep-height-")
+        cls.sweep_dir = cls.folder.join("height")
+        cls.params, cls.truth = synthetic_sweep.write_sweep(
+            cls.sweep_dir, seeds=(1, 2), lid_mode="height", self_weight_seeds=2)
+        cls.sw = sweep.Sweep(cls.sweep_dir)
+        cls.doc = cls.sw.coulomb()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.folder.remove()
+
+    def test_peak_against_the_stress_at_the_peak(self):
+        self.assertTrue(self.doc["constant_height"])
+        self.assertEqual(self.doc["sigma_key"]["peak"], "normal_stress_plane_at_peak_Pa")
+        self.assertEqual(self.doc["sigma_key"]["residual"], "normal_stress_plane_Pa")
+        self.assertTrue(inside(self.params["tan_phi_peak"], self.doc["peak"]["tan_phi_ci95"]))
+        self.assertTrue(inside(self.params["tan_phi_residual"],
+                               self.doc["residual"]["tan_phi_ci95"]))
+        for row, truth in zip(self.doc["runs"], self.truth):
+            self.assertAlmostEqual(row["normal_stress_plane_at_peak_Pa"] / truth["sigma_at_peak_Pa"],
+                                   1.0, delta=0.01)
+
+    def test_self_weight_ensemble(self):
+        self.assertEqual(len(self.sw.self_weight_runs), 2)
+        sw = self.doc["self_weight"]
+        self.assertEqual(sw["seeds"], 2)
+        self.assertAlmostEqual(sw["peak_shear_stress_Pa"],
+                               np.mean([r["peak_shear_stress_Pa"] for r in self.sw.self_weight_rows]))
+        fits, _ = self.sw.fits()
+        for name, fig in (("tau_sigma", figures_sweep.tau_sigma(self.sw, fits)),
+                          ("three", figures_sweep.stress_three_ways(self.sw))):
+            self.assertGreater(min(png_size(style.save(fig, self.folder.join("f"), name))), 300)
+
+
 class PaperRunWithoutLidColumns(unittest.TestCase):
     """A run written before the lid existed: the wall's and the plane's stresses come from the
     force columns over the width."""
