@@ -59,6 +59,12 @@ add_executable(shearbox ${cli_sources})
 target_link_libraries(shearbox PRIVATE shearbox_scenarios CLI11::CLI11)
 shearbox_warnings(shearbox)
 target_compile_definitions(shearbox PRIVATE SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# MPI (OpenMPI from Debian) spreads `shearbox sweep` over ranks; without it the sweep uses threads.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(shearbox PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(shearbox PRIVATE SHEARBOX_HAVE_MPI)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

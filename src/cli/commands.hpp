@@ -12,6 +12,8 @@ struct CommandOptions {
   std::vector<std::string> overrides;
   std::vector<std::filesystem::path> compare;
   std::string seeds;
+  std::string normal_stress;
+  std::filesystem::path self_weight;
   bool force = false;
   bool quiet = false;
   int threads = 0;
@@ -20,6 +22,8 @@ struct CommandOptions {
 int command_run(const CommandOptions& options);
 int command_check(const CommandOptions& options);
 int command_report(const CommandOptions& options);
+// Under mpirun the series is spread over the ranks; without, over the cores.
+int command_sweep(const CommandOptions& options, int argc, char** argv);
 
 // configs/paper.toml of the source tree, or of the current folder.
 std::filesystem::path default_config();

@@ -33,6 +33,16 @@ int main(int argc, char** argv) {
   check->add_option("config", opt.config, "configuration file (TOML)")->required();
   check->add_option("--set", opt.overrides, "override a value: section.key=value (repeatable)");
 
+  CLI::App* sweep = app.add_subcommand("sweep", "a series of shear tests under normal load (threads, or MPI ranks under mpirun)");
+  sweep->add_option("config", opt.config, "shear-box configuration file (TOML)")->required();
+  sweep->add_option("--normal-stress", opt.normal_stress, "normal stresses in kPa, comma-separated (e.g. 0.5,1,2,4)")->required();
+  sweep->add_option("--seeds", opt.seeds, "realisations per stress: a count or a list of seeds");
+  sweep->add_option("--out", opt.out, "output folder (default: results/<config name>-sweep/)");
+  sweep->add_option("--set", opt.overrides, "override a value: section.key=value (repeatable)");
+  sweep->add_option("--self-weight", opt.self_weight, "a run without lid (e.g. results/paper) to show beside the series");
+  sweep->add_flag("--force", opt.force, "replace the contents of a non-empty output folder");
+  sweep->add_flag("--quiet", opt.quiet, "no progress output");
+
   CLI::App* report = app.add_subcommand("report", "figures and the paper's claims from a run's results");
   report->add_option("results", opt.out, "results folder of a run")->required();
   report->add_option("--compare", opt.compare, "other results folders to show beside it");
@@ -45,6 +55,7 @@ int main(int argc, char** argv) {
   try {
     if (*check) return command_check(opt);
     if (*report) return command_report(opt);
+    if (*sweep) return command_sweep(opt, argc, argv);
     return command_run(opt);  // `shearbox` alone runs the paper's experiment, like `shearbox run`
   } catch (const ConfigError& e) {
     std::fprintf(stderr, "shearbox: the configuration cannot be used:\n%s", e.what());

@@ -1,0 +1,57 @@
+// `shearbox sweep`: the only command that speaks MPI. Without MPI (or outside mpirun) the
+// series runs on the cores of one machine; under `mpirun -np K` each rank takes every K-th run.
+// Each run is deterministic whatever runs it, so the results are the same either way.
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "scenarios/ensemble.hpp"
+#include "scenarios/sweep.hpp"
+
+#ifdef SHEARBOX_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace shearbox {
+
+int command_sweep(const CommandOptions& o, int argc, char** argv) {
+  SweepPlan plan;
+  plan.config = o.config;
+  plan.overrides = o.overrides;
+  plan.normal_stress_kpa = parse_stresses(o.normal_stress);
+  plan.seeds = o.seeds.empty() ? std::vector<std::uint64_t>{1} : parse_seeds(o.seeds);
+  plan.self_weight = o.self_weight;
+  RunOptions run;
+  run.out = o.out.empty() ? std::filesystem::path("results") / (o.config.stem().string() + "-sweep") : o.out;
+  run.force = o.force;
+  run.quiet = o.quiet;
+  int rank = 0, ranks = 1;
+#ifdef SHEARBOX_HAVE_MPI
+  // Only under a launcher: a plain run stays free of MPI start-up.
+  const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE");
+  if (launched) {
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  }
+  auto barrier = [&] {
+    if (launched) MPI_Barrier(MPI_COMM_WORLD);
+  };
+  try {
+    run_sweep(plan, run, rank, ranks, barrier);
+  } catch (...) {
+    if (launched) MPI_Abort(MPI_COMM_WORLD, 1);
+    throw;
+  }
+  if (launched) MPI_Finalize();
+#else
+  (void)argc;
+  (void)argv;
+  run_sweep(plan, run);
+#endif
+  if (rank == 0)
+    std::printf("sweep: %zu runs over %d rank(s)\nresults: %s (sweep.json; `shearbox report %s` for the Coulomb fit)\n",
+                sweep_items(plan).size(), ranks, run.out.string().c_str(), run.out.string().c_str());
+  return 0;
+}
+
+}  // namespace shearbox

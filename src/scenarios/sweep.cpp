@@ -1,0 +1,99 @@
+#include "scenarios/sweep.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "output/json_file.hpp"
+#include "scenarios/output_dir.hpp"
+#include "scenarios/shear_box_run.hpp"
+
+namespace shearbox {
+
+std::vector<double> parse_stresses(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(v > 0.0))
+      throw UsageError(fmt::format("--normal-stress '{}': '{}' is not a stress in kPa greater than 0 (e.g. 0.5,1,2,4)", text, item));
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError("--normal-stress: give at least one stress in kPa");
+  return out;
+}
+
+std::vector<SweepItem> sweep_items(const SweepPlan& plan) {
+  std::vector<SweepItem> items;
+  for (double s : plan.normal_stress_kpa)
+    for (std::uint64_t seed : plan.seeds)
+      items.push_back({s, seed, std::filesystem::path(fmt::format("sigma_{:g}kPa", s)) / fmt::format("seed_{}", seed)});
+  return items;
+}
+
+void run_sweep(const SweepPlan& plan, const RunOptions& options, int rank, int ranks,
+               const std::function<void()>& barrier) {
+  const std::vector<SweepItem> items = sweep_items(plan);
+  // Every rank reads every configuration first: a bad value stops all before any run.
+  std::vector<ShearBoxScene> boxes;
+  for (const SweepItem& item : items) {
+    std::vector<std::string> o = plan.overrides;
+    o.push_back("shear_box.lid.mode=\"stress\"");
+    o.push_back(fmt::format("shear_box.lid.normal_stress={}", item.normal_stress_kpa * 1e3));
+    o.push_back(fmt::format("simulation.seed={}", item.seed));
+    boxes.push_back(load_shear_box(plan.config, o));
+  }
+  if (rank == 0) prepare_output_dir(options.out, options.force);
+  barrier();
+
+  std::vector<std::size_t> mine;
+  for (std::size_t k = std::size_t(rank); k < items.size(); k += std::size_t(ranks)) mine.push_back(k);
+  std::atomic<std::size_t> next{0};
+  std::mutex print;
+  std::vector<std::string> errors(items.size());
+  auto worker = [&] {
+    omp_set_num_threads(1);  // one run a core: results do not depend on it
+    for (std::size_t m = next++; m < mine.size(); m = next++) {
+      const std::size_t k = mine[m];
+      RunOptions o = options;
+      o.out = options.out / items[k].dir;
+      o.quiet = true;
+      o.force = true;
+      try {
+        const RunResult r = run_shear_box(boxes[k], o);
+        std::lock_guard<std::mutex> lock(print);
+        if (!options.quiet)
+          std::fprintf(stderr, "sigma %g kPa, seed %llu: done in %.1f s\n", items[k].normal_stress_kpa,
+                       static_cast<unsigned long long>(items[k].seed), r.wall_time_s);
+      } catch (const std::exception& e) {
+        errors[k] = e.what();
+      }
+    }
+  };
+  const unsigned cores = ranks > 1 ? 1u : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::min<std::size_t>(cores, std::max<std::size_t>(mine.size(), 1)); ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  for (std::size_t k = 0; k < items.size(); ++k)
+    if (!errors[k].empty()) throw std::runtime_error(fmt::format("{}: {}", items[k].dir.string(), errors[k]));
+  barrier();
+  if (rank != 0) return;
+  nlohmann::json runs = nlohmann::json::array();
+  for (const SweepItem& item : items)
+    runs.push_back({{"normal_stress_kPa", item.normal_stress_kpa}, {"seed", item.seed}, {"dir", item.dir.string()}});
+  nlohmann::json sweep{{"config", plan.config.stem().string()},
+                       {"normal_stress_kPa", plan.normal_stress_kpa},
+                       {"seeds", plan.seeds},
+                       {"runs", runs}};
+  if (!plan.self_weight.empty()) sweep["self_weight"] = std::filesystem::absolute(plan.self_weight).string();
+  write_json_atomically(options.out / "sweep.json", sweep);
+}
+
+}  // namespace shearbox
