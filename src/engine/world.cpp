@@ -23,9 +23,10 @@ struct Relative {
   double slide;     // u_t, m/s: velocity of i's surface relative to j's along t
 };
 
-// Below this many solver rows the spring pass and the sweeps run on one thread: each colour
-// costs the team a barrier, which a small bed does not repay.
-constexpr std::size_t kRowsParallel = 2048;
+// Below this many solver rows (a bed of about 6000 grains) the spring pass and the sweeps run on
+// one thread: each colour costs the team a barrier, and on a shared machine a barrier waits for
+// a thread that another process may hold (docs/performance.md).
+constexpr std::size_t kRowsParallel = 16384;
 
 template <class Row>
 inline Relative relative(const Row& r, const Velocity& a, const Velocity& b) {
@@ -181,25 +182,29 @@ double World::visit_rows(Visit&& visit) {
 // for_each_contact_in_order.
 void World::gather_rows() {
   const std::size_t colours = colouring_.colours();
-  rows_.clear();
   row_offsets_.assign(colours + 1, 0);
   wall_vel_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
-  auto add = [&](const ContactSet& set, std::uint32_t k, bool wall) {
+  // Sized for every candidate once (no reallocation while filling), trimmed to the active ones.
+  rows_.resize(pairs_.size() + wall_contacts_.size());
+  SolveRow* out = rows_.data();
+  std::size_t m = 0;
+  auto add = [&](const ContactSet& set, std::uint32_t k, std::uint8_t wall) {
     const ContactRow& c = set.row[k];
     if (!c.active) return;
     const ContactLaw& law = laws_.at(c.law);
-    rows_.push_back(SolveRow{c.nx, c.ny, c.arm_i, c.arm_j, c.spring_n, c.spring_t, c.dash_n, c.dash_t, c.gain_n,
-                             c.gain_t, c.w_n, c.w_t, law.eta_n, law.eta_s, law.mu, set.first[k], set.second[k], k,
-                             std::uint8_t(wall), c.sliding});
+    out[m++] = SolveRow{c.nx, c.ny, c.arm_i, c.arm_j, c.spring_n, c.spring_t, c.dash_n, c.dash_t, c.gain_n,
+                        c.gain_t, c.w_n, c.w_t, law.eta_n, law.eta_s, law.mu, set.first[k], set.second[k], k,
+                        wall, c.sliding};
   };
   for (std::size_t c = 0; c < colours; ++c) {
     for (std::uint32_t n = colouring_.pair_offsets[c]; n < colouring_.pair_offsets[c + 1]; ++n)
-      add(pairs_, colouring_.pair_order[n], false);
+      add(pairs_, colouring_.pair_order[n], 0);
     for (std::uint32_t n = colouring_.wall_offsets[c]; n < colouring_.wall_offsets[c + 1]; ++n)
-      add(wall_contacts_, colouring_.wall_order[n], true);
-    row_offsets_[c + 1] = std::uint32_t(rows_.size());
+      add(wall_contacts_, colouring_.wall_order[n], 1);
+    row_offsets_[c + 1] = std::uint32_t(m);
   }
+  rows_.resize(m);
 }
 
 // Returns the sweeps' dashpot forces and slider states to the contact sets.
