@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "engine/guards.hpp"
 #include "scene/diagnostics.hpp"
 #include "scenarios/output_dir.hpp"
 
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "shearbox: %s\n", e.what());
     return 2;
+  } catch (const RunGuardError& e) {  // the step, the grains and the diagnostic snapshot's folder
+    std::fprintf(stderr, "shearbox: %s\n", e.what());
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shearbox: %s\n", e.what());
     return 1;

@@ -12,6 +12,7 @@
 #include "scenarios/energy_budget.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
+#include "scenarios/run_guard.hpp"
 #include "scenarios/world_setup.hpp"
 
 namespace shearbox {
@@ -27,6 +28,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   prepare_output_dir(options.out, options.force);
   write_resolved_config(scene, options.out);
   World world = make_world(scene);
+  RunGuard guard(scene, options.out);  // stops the run with exit code 3: run_guard.hpp
 
   std::vector<std::string> wall_columns{"time_s", "stage"};
   for (const Wall& w : scene.walls)
@@ -79,6 +81,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     const std::uint64_t n = stage_steps(stage, dt);
     for (std::uint64_t k = 0; k < n; ++k) {
       world.step();
+      guard.after_step(world);
       ++step;
       ++in_interval;
       for (std::size_t w = 0; w < scene.walls.size(); ++w) force_sum[w] = force_sum[w] + world.walls()[w].force;

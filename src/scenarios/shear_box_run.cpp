@@ -15,6 +15,7 @@
 #include "scenarios/shear_results.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
+#include "scenarios/run_guard.hpp"
 #include "scenarios/shear_box_probes.hpp"
 #include "scenarios/world_setup.hpp"
 
@@ -72,6 +73,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
   prepare_output_dir(options.out, options.force);
   write_resolved_config(scene, options.out);
   World world = make_world(scene);
+  RunGuard guard(scene, options.out);  // stops the run with exit code 3: run_guard.hpp
   World initial = world;
 
   ShearBoxProbes probes(spec, box.walls, world);
@@ -103,6 +105,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
     for (std::uint64_t k = 1; k <= n; ++k) {
       if (stage.name == "loading") lid.drive(world, true);
       world.step();
+      guard.after_step(world);
       probes.after_step(world);
       if (k % every_time == 0 || k == n) series.row(probes.row(world, stage.name, 0.0));
       progress.update(stage.name, world.time(), ++step);
@@ -133,6 +136,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
   for (std::uint64_t k = 1; k <= shear_steps; ++k) {
     lid.drive(world, spec.lid.mode == LidSpec::Mode::stress);
     world.step();
+    guard.after_step(world);
     probes.after_step(world);
     if (k % every_shift == 0 || k == shear_steps) {
       const double d = shear_displacement();

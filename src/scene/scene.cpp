@@ -108,6 +108,54 @@ void read_simulation(ConfigTable& root, Scene& scene) {
         int(nb->integer("sort_every", scene.settings.neighbor.sort_every, Range::between(0, 1e9)));
     nb->finish();
   }
+  read_guards(root, scene);
+}
+
+void read_guards(ConfigTable& root, Scene& scene) {
+  auto t = root.table("guards");
+  if (!t) return;
+  GuardSettings& g = scene.guards;
+  g.max_overlap_fraction = t->number("max_overlap_fraction", g.max_overlap_fraction, Range{0.0, 2.0, true});
+  g.check_every = std::uint64_t(t->integer("check_every", std::int64_t(g.check_every), Range::between(0, 1e9)));
+  const std::vector<double> domain = t->numbers("domain", {});
+  if (!domain.empty()) {
+    if (domain.size() != 4 || !(domain[2] > domain[0]) || !(domain[3] > domain[1]))
+      t->error("domain", fmt::format("has {} numbers, must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0, in m (or [] "
+                                     "for the walls' box grown by 10 %)",
+                                     domain.size()));
+    else {
+      g.xmin = domain[0], g.ymin = domain[1], g.xmax = domain[2], g.ymax = domain[3];
+      scene.guard_domain_given = true;
+    }
+  }
+  t->finish();
+}
+
+GuardSettings resolved_guards(const Scene& scene) {
+  GuardSettings g = scene.guards;
+  if (scene.guard_domain_given) return g;
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY, r_max = 0.0;
+  auto take = [&](double x, double y, double r) {
+    x0 = std::min(x0, x - r), y0 = std::min(y0, y - r), x1 = std::max(x1, x + r), y1 = std::max(y1, y + r);
+  };
+  for (std::size_t i = 0; i < scene.grains.size(); ++i) {
+    take(scene.grains.pos[i].x, scene.grains.pos[i].y, scene.grains.radius[i]);
+    r_max = std::max(r_max, scene.grains.radius[i]);
+  }
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    const Wall& wall = scene.walls[w];
+    Vec2 shift{};
+    take(wall.a.x, wall.a.y, 0.0), take(wall.b.x, wall.b.y, 0.0);
+    for (const Stage& stage : scene.stages) {
+      const auto it = w < scene.wall_body.size() ? stage.velocity.find(scene.wall_body[w]) : stage.velocity.end();
+      shift = shift + stage.duration * (it != stage.velocity.end() ? it->second : wall.velocity);
+      take(wall.a.x + shift.x, wall.a.y + shift.y, 0.0), take(wall.b.x + shift.x, wall.b.y + shift.y, 0.0);
+    }
+  }
+  if (!(x1 >= x0) || !(y1 >= y0) || !std::isfinite(x1 - x0) || !std::isfinite(y1 - y0)) return g;  // nothing to bound
+  const double margin = std::max(0.1 * std::max(x1 - x0, y1 - y0), 20.0 * r_max);
+  g.xmin = x0 - margin, g.ymin = y0 - margin, g.xmax = x1 + margin, g.ymax = y1 + margin;
+  return g;
 }
 
 void read_materials(ConfigTable& root, Scene& scene) {

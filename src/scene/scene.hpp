@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "engine/contact_law.hpp"
+#include "engine/guards.hpp"
 #include "engine/grains.hpp"
 #include "engine/walls.hpp"
 #include "engine/world.hpp"
@@ -56,6 +57,8 @@ struct Scene {
   WorldSettings settings;
   std::vector<Stage> stages;
   RecordSettings record;
+  GuardSettings guards;                   // [guards]; the domain as given, see resolved_guards
+  bool guard_domain_given = false;        // false: resolved_guards derives the domain
   toml::table resolved;                   // the configuration as run, defaults filled in
 };
 
@@ -69,6 +72,14 @@ void read_grains(ConfigTable& root, Scene& scene);
 void read_walls(ConfigTable& root, Scene& scene);
 void read_stages(ConfigTable& root, Scene& scene);
 void read_record(ConfigTable& root, Scene& scene);
+// [guards] (read by read_simulation): max_overlap_fraction, domain = [x0, y0, x1, y1] (absent or []:
+// derived), check_every.
+void read_guards(ConfigTable& root, Scene& scene);
+// The guards of a run: the domain as given, or the bounding box of the walls (at the start and at
+// the end of every stage, moved by the stages' velocities) and of the grains, grown on each side by
+// 10 % of its larger side or 10 largest grain diameters, whichever is more (no bounds when the scene
+// has neither walls nor grains).
+GuardSettings resolved_guards(const Scene& scene);
 
 // Checks that need the whole scene: overlapping grains given by hand, zero-length walls, bodies
 // that stages name but no wall has.

@@ -1,0 +1,98 @@
+#include "engine/guards.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace shearbox {
+namespace {
+
+// x - x is 0 for a finite x and NaN otherwise; OR-ing the comparisons vectorises.
+inline bool bad(double x) { return (x - x) != 0.0; }
+
+std::string id_list(const std::vector<std::uint32_t>& ids) {
+  std::string s;
+  const std::size_t shown = std::min<std::size_t>(ids.size(), 10);
+  for (std::size_t k = 0; k < shown; ++k) s += (k ? ", " : "") + std::to_string(ids[k]);
+  if (ids.size() > shown) s += fmt::format(" and {} more", ids.size() - shown);
+  return s;
+}
+
+}  // namespace
+
+bool state_is_finite(const World& world) {
+  const Grains& g = world.grains();
+  bool any = false;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    any |= bad(g.pos[i].x) | bad(g.pos[i].y) | bad(g.vel[i].vx) | bad(g.vel[i].vy) | bad(g.vel[i].w);
+  for (const Wall& w : world.walls()) any |= bad(w.force.x) | bad(w.force.y) | bad(w.displacement.x) | bad(w.displacement.y);
+  return !any;
+}
+
+std::optional<GuardViolation> check_guards(const World& world, const GuardSettings& s) {
+  const Grains& g = world.grains();
+  GuardViolation v;
+  v.step = world.step_count();
+  auto found = [&](std::string what) -> std::optional<GuardViolation> {
+    std::sort(v.grain_ids.begin(), v.grain_ids.end());
+    v.grain_ids.erase(std::unique(v.grain_ids.begin(), v.grain_ids.end()), v.grain_ids.end());
+    v.what = fmt::format("{} (grains {})", what, id_list(v.grain_ids));
+    return v;
+  };
+
+  // 1. Non-finite state.
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (bad(g.pos[i].x) || bad(g.pos[i].y) || bad(g.vel[i].vx) || bad(g.vel[i].vy) || bad(g.vel[i].w))
+      v.grain_ids.push_back(g.id[i]);
+  if (!v.grain_ids.empty())
+    return found(fmt::format("{} grains have a non-finite position, velocity or spin", v.grain_ids.size()));
+  for (std::size_t w = 0; w < world.walls().size(); ++w) {
+    const Wall& wall = world.walls()[w];
+    if (bad(wall.force.x) || bad(wall.force.y) || bad(wall.displacement.x) || bad(wall.displacement.y)) {
+      v.what = fmt::format("wall {} (\"{}\") has a non-finite force or displacement", w, wall.name);
+      return v;
+    }
+  }
+
+  // 2. Overlaps beyond the fraction of the smaller radius.
+  double worst = 0.0;
+  const ContactSet& pairs = world.pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const ContactRow& row = pairs.row[k];
+    if (!row.active) continue;
+    const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+    const double fraction = row.delta / std::min(g.radius[i], g.radius[j]);
+    if (fraction > s.max_overlap_fraction) {
+      v.grain_ids.push_back(g.id[i]);
+      v.grain_ids.push_back(g.id[j]);
+      worst = std::max(worst, fraction);
+    }
+  }
+  const ContactSet& walls = world.wall_contacts();
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const ContactRow& row = walls.row[k];
+    if (!row.active) continue;
+    const std::uint32_t i = walls.first[k];
+    const double fraction = row.delta / g.radius[i];
+    if (fraction > s.max_overlap_fraction) {
+      v.grain_ids.push_back(g.id[i]);
+      worst = std::max(worst, fraction);
+    }
+  }
+  if (!v.grain_ids.empty())
+    return found(fmt::format("overlap beyond the limit: {:.3g} of the smaller radius at worst, limit {:g} "
+                             "(guards.max_overlap_fraction)",
+                             worst, s.max_overlap_fraction));
+
+  // 3. Grains outside the domain.
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!(g.pos[i].x >= s.xmin && g.pos[i].x <= s.xmax && g.pos[i].y >= s.ymin && g.pos[i].y <= s.ymax))
+      v.grain_ids.push_back(g.id[i]);
+  if (!v.grain_ids.empty())
+    return found(fmt::format("{} grains left the domain [{:g}, {:g}, {:g}, {:g}] m (guards.domain)", v.grain_ids.size(),
+                             s.xmin, s.ymin, s.xmax, s.ymax));
+  return std::nullopt;
+}
+
+}  // namespace shearbox
