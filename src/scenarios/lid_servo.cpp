@@ -30,7 +30,7 @@ void LidServo::drive(World& world, bool hold_stress) {
     lid.velocity = {0.0, 0.0};
     return;
   }
-  // Proportional-integral velocity control on the force smoothed over about 20 steps (the
+  // Proportional-integral velocity control on the force smoothed over about 10 steps (the
   // contacts under the lid rattle far faster than the bed deforms). The lid's stiffness against
   // the bed is at most its contacts' in parallel, n kn, so a proportional move of
   // gain * error / (n kn) a step corrects at most that fraction of the error: stable for
@@ -39,11 +39,11 @@ void LidServo::drive(World& world, bool hold_stress) {
   std::size_t contacts = 0;
   const ContactSet& wc = world.wall_contacts();
   for (std::size_t k = 0; k < wc.size(); ++k) contacts += wc.row[k].active && wc.second[k] == lid_;
-  force_ = force_ < 0.0 ? lid.force.y : force_ + 0.05 * (lid.force.y - force_);
+  force_ = force_ < 0.0 ? lid.force.y : force_ + 0.1 * (lid.force.y - force_);
   const double target = spec_.lid.normal_stress * spec_.width;  // N/m
   const double error = force_ - target;                          // > 0: pressed too hard, go up
   const double compliance = 1.0 / (kn_wall_ * double(std::max<std::size_t>(contacts, 1)));  // m per N/m
-  integral_ = contacts > 0 ? integral_ + 0.002 * spec_.lid.servo_gain * error * compliance : 0.0;
+  integral_ = contacts > 0 ? integral_ + 0.005 * spec_.lid.servo_gain * error * compliance : 0.0;
   const double v = (spec_.lid.servo_gain * error * compliance + integral_) / world.dt();
   lid.velocity = {0.0, std::clamp(v, -spec_.lid.max_speed, spec_.lid.max_speed)};
 }
