@@ -54,16 +54,18 @@ struct ProgramResult {
 
 inline std::string shell_quote(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
+  for (char c : s) out.append(c == '\'' ? std::string_view("'\\''") : std::string_view(&c, 1));
+  out += '\'';
+  return out;
 }
 
 // Runs the built program with `args` in folder `cwd`.
 inline ProgramResult run_program(const std::vector<std::string>& args, const std::filesystem::path& cwd) {
   const std::filesystem::path log = cwd / fmt::format("program_{}.log", ::getpid());
-  std::string cmd = "cd " + shell_quote(cwd.string()) + " && " + shell_quote(SHEARBOX_BINARY);
-  for (const std::string& a : args) cmd += " " + shell_quote(a);
-  cmd += " > " + shell_quote(log.string()) + " 2>&1";
+  // fmt rather than string concatenation: GCC 12's -Wrestrict misfires on the latter.
+  std::string cmd = fmt::format("cd {} && {}", shell_quote(cwd.string()), shell_quote(SHEARBOX_BINARY));
+  for (const std::string& a : args) cmd += fmt::format(" {}", shell_quote(a));
+  cmd += fmt::format(" > {} 2>&1", shell_quote(log.string()));
   const int status = std::system(cmd.c_str());
   ProgramResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
