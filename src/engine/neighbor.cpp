@@ -101,22 +101,24 @@ void apply_history(ContactSet& set, const std::vector<History>& h) {
   }
 }
 
-void fill_set(ContactSet& set, const std::vector<std::vector<std::uint32_t>>& partners,
-              const std::vector<std::uint32_t>& counts) {
-  std::vector<std::uint32_t> offset(counts.size() + 1, 0);
-  std::partial_sum(counts.begin(), counts.end(), offset.begin() + 1);
+// Sizes `set` for the candidates that `count(i)` reports per grain i, then lets `fill(i, out)`
+// write grain i's partners (ascending) to out: the list is built in place, grain by grain,
+// without a vector per grain.
+template <class Count, class Fill>
+void build_set(ContactSet& set, std::size_t n, std::vector<std::uint32_t>& offset, Count&& count, Fill&& fill) {
+  offset.assign(n + 1, 0);
+  parallel_for(n, [&](std::size_t i) { offset[i + 1] = count(i); });
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
   set.resize(offset.back());
   std::fill(set.xi.begin(), set.xi.end(), 0.0);
   std::fill(set.row.begin(), set.row.end(), ContactRow{});
   std::fill(set.fn.begin(), set.fn.end(), 0.0);
   std::fill(set.ft.begin(), set.ft.end(), 0.0);
-  parallel_for(counts.size(), [&](std::size_t i) {
-    std::uint32_t k = offset[i];
-    for (std::uint32_t j : partners[i]) {
-      set.first[k] = static_cast<std::uint32_t>(i);
-      set.second[k] = j;
-      ++k;
-    }
+  parallel_for(n, [&](std::size_t i) {
+    std::uint32_t* out = set.second.data() + offset[i];
+    fill(i, out);
+    std::sort(out, set.second.data() + offset[i + 1]);
+    std::fill(set.first.begin() + offset[i], set.first.begin() + offset[i + 1], static_cast<std::uint32_t>(i));
   });
 }
 
@@ -161,14 +163,10 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   const std::vector<History> wall_history = collect_history(wall_contacts, remap, false);
 
   // Grain pairs: each grain lists its partners of higher index, ascending.
-  std::vector<std::vector<std::uint32_t>> partners(n);
-  std::vector<std::uint32_t> counts(n, 0);
-  parallel_for(n, [&](std::size_t i) {
+  auto pairs_of = [&](std::size_t i, auto&& take) {
     const Position pi = grains.pos[i];
     const std::size_t c = grid.cell_of[i];
     const std::size_t cx = c % grid.nx, cy = c / grid.nx;
-    auto& list = partners[i];
-    list.clear();
     for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(cy + 1, grid.ny - 1); ++yy)
       for (std::size_t xx = (cx > 0 ? cx - 1 : 0); xx <= std::min(cx + 1, grid.nx - 1); ++xx) {
         const std::size_t cell = yy * grid.nx + xx;
@@ -177,26 +175,35 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
           if (j <= i) continue;
           const double dx = grains.pos[j].x - pi.x, dy = grains.pos[j].y - pi.y;
           const double reach = grains.radius[i] + grains.radius[j] + skin;
-          if (dx * dx + dy * dy < reach * reach) list.push_back(j);
+          if (dx * dx + dy * dy < reach * reach) take(j);
         }
       }
-    std::sort(list.begin(), list.end());
-    counts[i] = static_cast<std::uint32_t>(list.size());
-  });
-  fill_set(pairs, partners, counts);
+  };
+  std::vector<std::uint32_t> offset;
+  build_set(
+      pairs, n, offset,
+      [&](std::size_t i) {
+        std::uint32_t k = 0;
+        pairs_of(i, [&](std::uint32_t) { ++k; });
+        return k;
+      },
+      [&](std::size_t i, std::uint32_t* out) { pairs_of(i, [&](std::uint32_t j) { *out++ = j; }); });
 
   // Grain-wall candidates: every grain against every wall (walls are few).
-  parallel_for(n, [&](std::size_t i) {
-    auto& list = partners[i];
-    list.clear();
+  auto walls_of = [&](std::size_t i, auto&& take) {
     const Vec2 p{grains.pos[i].x, grains.pos[i].y};
     const double reach = grains.radius[i] + skin;
     for (std::size_t w = 0; w < walls.size(); ++w)
-      if (closest_on_segment(p, walls[w].a, walls[w].b).distance2 < reach * reach)
-        list.push_back(static_cast<std::uint32_t>(w));
-    counts[i] = static_cast<std::uint32_t>(list.size());
-  });
-  fill_set(wall_contacts, partners, counts);
+      if (closest_on_segment(p, walls[w].a, walls[w].b).distance2 < reach * reach) take(static_cast<std::uint32_t>(w));
+  };
+  build_set(
+      wall_contacts, n, offset,
+      [&](std::size_t i) {
+        std::uint32_t k = 0;
+        walls_of(i, [&](std::uint32_t) { ++k; });
+        return k;
+      },
+      [&](std::size_t i, std::uint32_t* out) { walls_of(i, [&](std::uint32_t w) { *out++ = w; }); });
 
   apply_history(pairs, pair_history);
   apply_history(wall_contacts, wall_history);
