@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
+#include "engine/guards.hpp"
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
 #include "scenarios/load.hpp"
@@ -57,6 +59,7 @@ EnsembleResult run_ensemble(const std::filesystem::path& config, const std::vect
   std::atomic<std::size_t> next{0};
   std::mutex print;
   std::vector<std::string> errors(seeds.size());
+  std::vector<std::optional<GuardViolation>> stopped(seeds.size());
   auto worker = [&] {
     omp_set_num_threads(1);  // one realisation a core
     for (std::size_t k = next++; k < seeds.size(); k = next++) {
@@ -69,6 +72,9 @@ EnsembleResult run_ensemble(const std::filesystem::path& config, const std::vect
         if (!options.quiet)
           std::fprintf(stderr, "seed %llu done in %.1f s -> %s\n", static_cast<unsigned long long>(seeds[k]),
                        result.runs[k].wall_time_s, o.out.string().c_str());
+      } catch (const RunGuardError& e) {  // kept as such: the program exits with code 3
+        errors[k] = e.what();
+        stopped[k] = e.violation();
       } catch (const std::exception& e) {
         errors[k] = e.what();
       }
@@ -79,7 +85,8 @@ EnsembleResult run_ensemble(const std::filesystem::path& config, const std::vect
   for (unsigned t = 0; t < cores; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   for (std::size_t k = 0; k < seeds.size(); ++k)
-    if (!errors[k].empty()) throw std::runtime_error(fmt::format("seed {}: {}", seeds[k], errors[k]));
+    if (stopped[k]) throw RunGuardError(*stopped[k], fmt::format("seed {}: {}", seeds[k], errors[k]));
+    else if (!errors[k].empty()) throw std::runtime_error(fmt::format("seed {}: {}", seeds[k], errors[k]));
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summarise_ensemble(options.out, seeds);
   return result;
