@@ -27,6 +27,9 @@ endforeach()
 if(EXISTS ${CMAKE_SOURCE_DIR}/report/tests)
   add_test(NAME report_python
            COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_SOURCE_DIR}/report/tests -t ${CMAKE_SOURCE_DIR}/report -v)
+  add_test(NAME report_reduced_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_reduced_run.sh ${CMAKE_BINARY_DIR}/shearbox ${CMAKE_SOURCE_DIR})
+  set_tests_properties(report_reduced_run PROPERTIES TIMEOUT 900 LABELS report)
   set_tests_properties(report_python PROPERTIES TIMEOUT 900 LABELS report
                        ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/report;MPLBACKEND=Agg;SHEARBOX_BINARY=${CMAKE_BINARY_DIR}/shearbox")
 endif()

@@ -30,7 +30,7 @@ enum class Scheme {
 struct IntegratorSettings {
   Scheme scheme = Scheme::implicit_dashpots;
   int max_sweeps = 50;       // Gauss-Seidel sweeps per step at most
-  double tolerance = 1e-8;   // m/s: stop when no sweep changes a contact's velocity by more
+  double tolerance = 1e-6;   // m/s: stop when no sweep changes a contact's velocity by more
   bool warm_start = true;    // start each step from the last step's dashpot forces
 };
 
@@ -94,6 +94,8 @@ class World {
   void invalidate_neighbors() { force_rebuild_ = true; }
 
  private:
+  friend struct WorldStateAccess;  // checkpoints: engine/world_state.hpp
+
   template <class Visit>
   double for_each_contact_in_order(Visit&& visit);
   void contact_geometry();
