@@ -1,0 +1,187 @@
+#include "engine/world_state.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace shearbox {
+
+struct WorldStateAccess {
+  static void save(ByteWriter& out, const World& w);
+  static void load(ByteReader& in, World& w);
+};
+
+namespace {
+
+void put(ByteWriter& out, Vec2 v) {
+  out.put(v.x);
+  out.put(v.y);
+}
+Vec2 get_vec2(ByteReader& in) {
+  const double x = in.get<double>();
+  return {x, in.get<double>()};
+}
+
+void put(ByteWriter& out, const ContactRow& r) {
+  for (double d : {r.nx, r.ny, r.arm_i, r.arm_j, r.delta, r.spring_n, r.spring_t, r.dash_n, r.dash_t, r.gain_n, r.gain_t,
+                   r.w_n, r.w_t})
+    out.put(d);
+  out.put(r.law);
+  out.put(r.active);
+  out.put(r.sliding);
+}
+ContactRow get_row(ByteReader& in) {
+  ContactRow r;
+  for (double* d : {&r.nx, &r.ny, &r.arm_i, &r.arm_j, &r.delta, &r.spring_n, &r.spring_t, &r.dash_n, &r.dash_t, &r.gain_n,
+                    &r.gain_t, &r.w_n, &r.w_t})
+    *d = in.get<double>();
+  r.law = in.get<std::uint32_t>();
+  r.active = in.get<std::uint8_t>();
+  r.sliding = in.get<std::uint8_t>();
+  return r;
+}
+
+void put(ByteWriter& out, const ContactSet& s) {
+  out.put_vector(s.first);
+  out.put_vector(s.second);
+  out.put_vector(s.xi);
+  out.put(std::uint64_t(s.row.size()));
+  for (const ContactRow& r : s.row) put(out, r);
+  out.put_vector(s.fn);
+  out.put_vector(s.ft);
+}
+void get(ByteReader& in, ContactSet& s) {
+  s.first = in.get_vector<std::uint32_t>();
+  s.second = in.get_vector<std::uint32_t>();
+  s.xi = in.get_vector<double>();
+  const auto n = std::size_t(in.get<std::uint64_t>());
+  if (n != s.first.size()) throw std::runtime_error("checkpoint: contact set arrays differ in length");
+  s.row.resize(n);
+  for (ContactRow& r : s.row) r = get_row(in);
+  s.fn = in.get_vector<double>();
+  s.ft = in.get_vector<double>();
+  if (s.second.size() != n || s.xi.size() != n || s.fn.size() != n || s.ft.size() != n)
+    throw std::runtime_error("checkpoint: contact set arrays differ in length");
+}
+
+void put(ByteWriter& out, const Grains& g) {
+  out.put(std::uint64_t(g.size()));
+  for (const Position& p : g.pos) out.put(p.x), out.put(p.y);
+  for (const Velocity& v : g.vel) out.put(v.vx), out.put(v.vy), out.put(v.w);
+  out.put_vector(g.angle);
+  out.put_vector(g.radius);
+  out.put_vector(g.inv_mass);
+  out.put_vector(g.inv_inertia);
+  out.put_vector(g.material);
+  out.put_vector(g.id);
+  out.put_vector(g.tag);
+}
+void get(ByteReader& in, Grains& g) {
+  const auto n = std::size_t(in.get<std::uint64_t>());
+  g.pos.resize(n);
+  g.vel.resize(n);
+  for (Position& p : g.pos) p.x = in.get<double>(), p.y = in.get<double>();
+  for (Velocity& v : g.vel) v.vx = in.get<double>(), v.vy = in.get<double>(), v.w = in.get<double>();
+  g.angle = in.get_vector<double>();
+  g.radius = in.get_vector<double>();
+  g.inv_mass = in.get_vector<double>();
+  g.inv_inertia = in.get_vector<double>();
+  g.material = in.get_vector<std::uint32_t>();
+  g.id = in.get_vector<std::uint32_t>();
+  g.tag = in.get_vector<std::int32_t>();
+  for (std::size_t m : {g.angle.size(), g.radius.size(), g.inv_mass.size(), g.inv_inertia.size(), g.material.size(),
+                        g.id.size(), g.tag.size()})
+    if (m != n) throw std::runtime_error("checkpoint: grain arrays differ in length");
+}
+
+}  // namespace
+
+void WorldStateAccess::save(ByteWriter& out, const World& w) {
+  put(out, w.grains_);
+  out.put(std::uint64_t(w.walls_.size()));
+  for (const Wall& wall : w.walls_) {
+    out.put(wall.name);
+    put(out, wall.a);
+    put(out, wall.b);
+    put(out, wall.velocity);
+    out.put(wall.material);
+    put(out, wall.force);
+    out.put(wall.torque);
+    put(out, wall.displacement);
+  }
+  put(out, w.pairs_);
+  put(out, w.wall_contacts_);
+  out.put_vector(w.colouring_.pair_offsets);
+  out.put_vector(w.colouring_.pair_order);
+  out.put_vector(w.colouring_.wall_offsets);
+  out.put_vector(w.colouring_.wall_order);
+  const NeighborList::State ns = w.neighbors_.state();
+  out.put(std::uint64_t(ns.grain_ref.size()));
+  for (const Position& p : ns.grain_ref) out.put(p.x), out.put(p.y);
+  out.put(std::uint64_t(ns.wall_ref.size()));
+  for (const Vec2& v : ns.wall_ref) put(out, v);
+  out.put(ns.rebuilds);
+  const EnergyLedger& l = w.ledger_;
+  for (double d : {l.wall_work, l.dissipated_normal, l.dissipated_tangential, l.dissipated_slip, l.lost_at_opening})
+    out.put(d);
+  const SolverStats& s = w.stats_;
+  out.put(s.steps);
+  out.put(s.sweeps);
+  out.put(s.last_sweeps);
+  out.put(s.max_sweeps_used);
+  out.put(s.unconverged_steps);
+  out.put(s.last_residual);
+  out.put(w.time_);
+  out.put(w.step_count_);
+  out.put(w.force_rebuild_);
+}
+
+void WorldStateAccess::load(ByteReader& in, World& w) {
+  get(in, w.grains_);
+  const auto walls = std::size_t(in.get<std::uint64_t>());
+  if (walls != w.walls_.size())
+    throw std::runtime_error("checkpoint holds " + std::to_string(walls) + " walls, the configuration " +
+                             std::to_string(w.walls_.size()));
+  for (Wall& wall : w.walls_) {
+    const std::string name = in.get_string();
+    if (name != wall.name)
+      throw std::runtime_error("checkpoint names wall \"" + name + "\" where the configuration has \"" + wall.name + "\"");
+    wall.a = get_vec2(in);
+    wall.b = get_vec2(in);
+    wall.velocity = get_vec2(in);
+    wall.material = in.get<std::uint32_t>();
+    wall.force = get_vec2(in);
+    wall.torque = in.get<double>();
+    wall.displacement = get_vec2(in);
+  }
+  get(in, w.pairs_);
+  get(in, w.wall_contacts_);
+  w.colouring_.pair_offsets = in.get_vector<std::uint32_t>();
+  w.colouring_.pair_order = in.get_vector<std::uint32_t>();
+  w.colouring_.wall_offsets = in.get_vector<std::uint32_t>();
+  w.colouring_.wall_order = in.get_vector<std::uint32_t>();
+  NeighborList::State ns;
+  ns.grain_ref.resize(std::size_t(in.get<std::uint64_t>()));
+  for (Position& p : ns.grain_ref) p.x = in.get<double>(), p.y = in.get<double>();
+  ns.wall_ref.resize(std::size_t(in.get<std::uint64_t>()));
+  for (Vec2& v : ns.wall_ref) v = get_vec2(in);
+  ns.rebuilds = in.get<std::uint64_t>();
+  w.neighbors_.restore(std::move(ns));
+  EnergyLedger& l = w.ledger_;
+  for (double* d : {&l.wall_work, &l.dissipated_normal, &l.dissipated_tangential, &l.dissipated_slip, &l.lost_at_opening})
+    *d = in.get<double>();
+  SolverStats& s = w.stats_;
+  s.steps = in.get<std::uint64_t>();
+  s.sweeps = in.get<std::uint64_t>();
+  s.last_sweeps = in.get<int>();
+  s.max_sweeps_used = in.get<int>();
+  s.unconverged_steps = in.get<std::uint64_t>();
+  s.last_residual = in.get<double>();
+  w.time_ = in.get<double>();
+  w.step_count_ = in.get<std::uint64_t>();
+  w.force_rebuild_ = in.get_bool();
+}
+
+void save_world_state(ByteWriter& out, const World& world) { WorldStateAccess::save(out, world); }
+void load_world_state(ByteReader& in, World& world) { WorldStateAccess::load(in, world); }
+
+}  // namespace shearbox
