@@ -23,10 +23,11 @@ nlohmann::json ShearResults::summary() const {
   }
   // Residual: the last quarter of the shear.
   const double from = 0.75 * end;
-  double tau = 0, sigma = 0, wall = 0, box = 0, lid = 0, inertial = 0;
+  double tau = 0, sigma = 0, wall = 0, box = 0, lid = 0, inertial = 0, inertial_mean = 0;
   int n = 0;
   for (std::size_t k = 0; k < d_.size(); ++k) {
     inertial = std::max(inertial, rows_[k].inertial);
+    inertial_mean += rows_[k].inertial / double(d_.size());
     if (d_[k] < from) continue;
     tau += rows_[k].plane, sigma += rows_[k].normal_plane, wall += rows_[k].wall, box += rows_[k].upper_box, lid += rows_[k].lid;
     ++n;
@@ -38,7 +39,8 @@ nlohmann::json ShearResults::summary() const {
           {"normal_stress_plane_Pa", sigma / n},
           {"friction_coefficient_residual", sigma / n > 0 ? tau / sigma : 0.0},
           {"stress_measure", "shear_stress_plane_Pa"},
-          {"inertial_number_max", inertial}};
+          {"inertial_number_max", inertial},
+          {"inertial_number_mean", inertial_mean}};
 }
 
 }  // namespace shearbox
