@@ -19,9 +19,29 @@ foreach(layer engine measure output scene scenarios cli)
     target_compile_definitions(test_${layer} PRIVATE
       SHEARBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SHEARBOX_BINARY="${CMAKE_BINARY_DIR}/shearbox")
     shearbox_warnings(test_${layer})
-    gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${layer})
+    # Label "sanitize": the tests fast enough to run under AddressSanitizer and
+    # UndefinedBehaviorSanitizer (`make test-sanitize`, .ci/run); the slow ones, listed here as a
+    # gtest filter, run in the plain build only.
+    set(slow "")
+    if(layer STREQUAL "engine")
+      set(slow "Settling.*:Energy.*")
+    elseif(layer STREQUAL "scenarios")
+      set(slow "NormalLoad*:ReducedShearBoxConverged.*")
+    endif()
+    if(slow)
+      gtest_discover_tests(test_${layer} TEST_FILTER "-${slow}" DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 900 LABELS "${layer};sanitize")
+      gtest_discover_tests(test_${layer} TEST_FILTER "${slow}" DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 900 LABELS ${layer})
+    else()
+      gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${layer};sanitize")
+    endif()
   endif()
 endforeach()
+
+# The series over MPI ranks gives the same results as on threads.
+add_test(NAME mpi_sweep_equals_threaded COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh ${CMAKE_BINARY_DIR}/shearbox ${CMAKE_SOURCE_DIR})
+set_tests_properties(mpi_sweep_equals_threaded PROPERTIES TIMEOUT 900 LABELS scenarios)
 
 # The report (Python, through Debian's /usr/bin/python3 and its python3-* packages).
 if(EXISTS ${CMAKE_SOURCE_DIR}/report/tests)
