@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "output/checkpoint_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
 #include "output/pvd_collection.hpp"
@@ -66,7 +67,8 @@ void assign_layers(World& world, double thickness, std::vector<std::int32_t>& by
 
 }  // namespace
 
-RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
+RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, ByteReader* resume) {
+  if (resume) throw CheckpointError("resuming a shear-box run is not implemented yet");
   const Scene& scene = box.scene;
   const ShearBoxSpec& spec = box.spec;
   const StabilityReport stability = check_time_step(scene);
@@ -132,7 +134,10 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options) {
 
   if (shear_stage) apply_stage(world, scene, *shear_stage);
   const auto every_shift = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_displacement / step_shift)));
-  ShearResults results(spec);
+  std::uint32_t grain_material = 0;
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    if (scene.materials[m].name == spec.grain_material) grain_material = std::uint32_t(m);
+  ShearResults results(scene.laws.has(grain_material, grain_material) ? scene.laws.get(grain_material, grain_material).kn : 0.0);
   for (std::uint64_t k = 1; k <= shear_steps; ++k) {
     lid.drive(world, spec.lid.mode == LidSpec::Mode::stress);
     world.step();

@@ -38,6 +38,9 @@ nlohmann::json ShearResults::summary() const {
                         {"shear_stress_wall_Pa", wall / n}, {"shear_stress_upper_box_Pa", box / n}, {"lid_stress_Pa", lid / n}}},
           {"normal_stress_plane_Pa", sigma / n},
           {"friction_coefficient_residual", sigma / n > 0 ? tau / sigma : 0.0},
+          // kn/(sigma L), L = 1 m: the overlap under the load is about 1/this of a diameter (the
+          // paper's self-weight case: about 65 at its shear plane).
+          {"stiffness_number_at_plane", sigma / n > 0 ? kn_ / (sigma / n * 1.0) : 0.0},
           {"stress_measure", "shear_stress_plane_Pa"},
           {"inertial_number_max", inertial},
           {"inertial_number_mean", inertial_mean}};

@@ -6,14 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/shear_box.hpp"
 #include "scenarios/shear_box_probes.hpp"
 
 namespace shearbox {
 
 class ShearResults {
  public:
-  explicit ShearResults(const ShearBoxSpec& spec) : spec_(spec) {}
+  // kn: the grain-grain normal stiffness as run, for the stiffness number kn/(sigma L).
+  explicit ShearResults(double kn) : kn_(kn) {}
   void add(double shear_displacement, const ShearBoxProbes::Stresses& s) {
     d_.push_back(shear_displacement);
     rows_.push_back(s);
@@ -21,7 +21,7 @@ class ShearResults {
   nlohmann::json summary() const;
 
  private:
-  const ShearBoxSpec& spec_;
+  double kn_;
   std::vector<double> d_;
   std::vector<ShearBoxProbes::Stresses> rows_;
 };
