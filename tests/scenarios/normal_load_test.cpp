@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "csv_table.hpp"
-#include "scenarios/shear_box_run.hpp"
+#include "run_support.hpp"
 
 namespace shearbox::test {
 namespace {
@@ -28,25 +28,15 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path run_loaded(const std::string& name, double mu_grains, double mu_walls) {
-  const fs::path out = fs::temp_directory_path() / fmt::format("shearbox_load_{}_{}", name, ::getpid());
   const std::vector<std::string> o{
       "shear_box.grain_count=700", "shear_box.width=0.03", "shear_box.shear_plane=0.008", "shear_box.height=0.04",
       "shear_box.consolidation=0.3", "shear_box.shear_distance=2e-3", "shear_box.lid.normal_stress=1000.0",
       "shear_box.lid.loading_time=0.1", fmt::format("interactions.0.mu={}", mu_grains),
       fmt::format("interactions.1.mu={}", mu_walls), "shear_box.record.snapshot_every=1e-3"};
-  const ShearBoxScene box = load_shear_box(fs::path(SHEARBOX_SOURCE_DIR) / "configs/normal-load.toml", o);
-  RunOptions options;
-  options.out = out;
-  options.force = true;
-  options.quiet = true;
-  run_shear_box(box, options);
-  return out;
+  return run_config("normal-load.toml", o, "load_" + name);
 }
 
-nlohmann::json results(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  return nlohmann::json::parse(in)["shear_results"];
-}
+nlohmann::json results(const fs::path& dir) { return read_summary(dir)["shear_results"]; }
 
 // One run serves three checks (each run costs about half a minute).
 TEST(NormalLoad, LidHoldsItsStressAndThePaperFrictionGivesTheFrictionOfDisks) {

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "csv_table.hpp"
-#include "scenarios/shear_box_run.hpp"
+#include "run_support.hpp"
 
 namespace shearbox::test {
 namespace {
@@ -30,22 +30,9 @@ std::vector<std::string> reduced_box(double dt) {
           "shear_box.record.snapshots_at=[0.0, 5e-4, 1e-3]", "shear_box.record.snapshot_every=2.5e-4"};
 }
 
-fs::path run(const std::string& name, double dt) {
-  // One folder per process: ctest runs tests of this file side by side.
-  const fs::path out = fs::temp_directory_path() / fmt::format("shearbox_test_{}_{}", name, ::getpid());
-  const ShearBoxScene box = load_shear_box(fs::path(SHEARBOX_SOURCE_DIR) / "configs/paper.toml", reduced_box(dt));
-  RunOptions options;
-  options.out = out;
-  options.force = true;
-  options.quiet = true;
-  run_shear_box(box, options);
-  return out;
-}
+fs::path run(const std::string& name, double dt) { return run_config("paper.toml", reduced_box(dt), name); }
 
-nlohmann::json summary(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  return nlohmann::json::parse(in);
-}
+nlohmann::json summary(const fs::path& dir) { return read_summary(dir); }
 
 class ReducedShearBox : public ::testing::Test {
  protected:
