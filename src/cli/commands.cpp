@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "engine/stability.hpp"
+#include "scenarios/checkpoint.hpp"
 #include "scenarios/ensemble.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
@@ -50,6 +51,8 @@ int command_run(const CommandOptions& o) {
                 e.runs.size(), e.wall_time_s, e.out.string().c_str());
     return 0;
   }
+  install_stop_signals();  // SIGINT/SIGTERM: checkpoint at the next record, then stop (docs/checkpoints.md)
+  request_stop_at_step(o.stop_after_steps);
   const ShearBoxScene box = shear_box ? load_shear_box(config, o.overrides) : ShearBoxScene{};
   const Scene scene = shear_box ? box.scene : load_scene(config, o.overrides);
   RunOptions run;
@@ -60,6 +63,16 @@ int command_run(const CommandOptions& o) {
   std::printf("%s: %llu steps of %zu grains in %.2f s (%.3g particle-steps/s)\nresults: %s\n", scene.name.c_str(),
               static_cast<unsigned long long>(r.steps), scene.grains.size(), r.wall_time_s, r.particle_steps_per_second,
               r.out.string().c_str());
+  return 0;
+}
+
+int command_resume(const CommandOptions& o) {
+  set_threads(o.threads);
+  install_stop_signals();
+  request_stop_at_step(o.stop_after_steps);
+  const RunResult r = resume_run(o.out, o.previous, o.quiet);
+  std::printf("resumed: %llu steps in all (%.2f s for this part)\nresults: %s\n", static_cast<unsigned long long>(r.steps),
+              r.wall_time_s, r.out.string().c_str());
   return 0;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // The commands of the program, one function each; main() only parses the command line.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,11 +18,15 @@ struct CommandOptions {
   bool force = false;
   bool quiet = false;
   int threads = 0;
+  bool previous = false;           // resume: from checkpoint.prev.bin
+  std::uint64_t stop_after_steps = 0;  // test hook: as if SIGTERM arrived after this many steps
 };
 
 int command_run(const CommandOptions& options);
 int command_check(const CommandOptions& options);
 int command_report(const CommandOptions& options);
+// Continues the run whose results folder is options.out from its checkpoint.
+int command_resume(const CommandOptions& options);
 // Under mpirun the series is spread over the ranks; without, over the cores.
 int command_sweep(const CommandOptions& options, int argc, char** argv);
 

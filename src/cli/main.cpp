@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "engine/guards.hpp"
 #include "scene/diagnostics.hpp"
+#include "scenarios/checkpoint.hpp"
 #include "scenarios/output_dir.hpp"
 
 int main(int argc, char** argv) {
@@ -29,6 +30,15 @@ int main(int argc, char** argv) {
   run->add_option("--threads", opt.threads, "threads to use (0: all cores; results do not depend on it)");
   run->add_flag("--quiet", opt.quiet, "no progress output");
   run->add_option("--seeds", opt.seeds, "run N realisations (or a comma-separated list of seeds)");
+
+  run->add_option("--stop-after-steps", opt.stop_after_steps, "")->group("");  // test hook: as if SIGTERM came
+
+  CLI::App* resume = app.add_subcommand("resume", "continue an interrupted run from DIR/checkpoint.bin (docs/checkpoints.md)");
+  resume->add_option("dir", opt.out, "results folder of the interrupted run")->required();
+  resume->add_flag("--previous", opt.previous, "start from the previous checkpoint, DIR/checkpoint.prev.bin");
+  resume->add_option("--threads", opt.threads, "threads to use (0: all cores; results do not depend on it)");
+  resume->add_flag("--quiet", opt.quiet, "no progress output");
+  resume->add_option("--stop-after-steps", opt.stop_after_steps, "")->group("");
 
   CLI::App* check = app.add_subcommand("check", "validate a configuration without running it");
   check->add_option("config", opt.config, "configuration file (TOML)")->required();
@@ -56,6 +66,7 @@ int main(int argc, char** argv) {
   try {
     if (*check) return command_check(opt);
     if (*report) return command_report(opt);
+    if (*resume) return command_resume(opt);
     if (*sweep) return command_sweep(opt, argc, argv);
     return command_run(opt);  // `shearbox` alone runs the paper's experiment, like `shearbox run`
   } catch (const ConfigError& e) {
@@ -64,6 +75,12 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "shearbox: %s\n", e.what());
     return 2;
+  } catch (const CheckpointError& e) {  // missing, truncated, corrupted: nothing was run
+    std::fprintf(stderr, "shearbox: %s\n", e.what());
+    return 2;
+  } catch (const RunInterrupted& e) {  // SIGINT or SIGTERM: a checkpoint was written
+    std::fprintf(stderr, "shearbox: %s\n", e.what());
+    return e.exit_code();
   } catch (const RunGuardError& e) {  // the step, the grains and the diagnostic snapshot's folder
     std::fprintf(stderr, "shearbox: %s\n", e.what());
     return 3;

@@ -34,6 +34,20 @@ class EnergyBudget {
   std::vector<CsvValue> row(const World& world) const;
   nlohmann::json summary(const World& world) const;
 
+  // Checkpoints (scenarios/checkpoint.hpp): everything the budget has accumulated.
+  struct State {
+    EnergyState start, stage_start;
+    std::string stage_name;
+    nlohmann::json stages;
+  };
+  State state() const { return {start_, stage_start_, stage_name_, stages_}; }
+  void restore(State s) {
+    start_ = s.start;
+    stage_start_ = s.stage_start;
+    stage_name_ = std::move(s.stage_name);
+    stages_ = std::move(s.stages);
+  }
+
  private:
   EnergyState start_, stage_start_;
   std::string stage_name_;

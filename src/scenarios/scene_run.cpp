@@ -9,6 +9,8 @@
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
+#include "engine/world_state.hpp"
+#include "scenarios/checkpoint.hpp"
 #include "scenarios/energy_budget.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
@@ -23,22 +25,62 @@ void write_resolved_config(const Scene& scene, const std::filesystem::path& dir)
   write_file_atomically(dir / "config.toml", text.str());
 }
 
-RunResult run_scene(const Scene& scene, const RunOptions& options) {
+RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* resume) {
   const StabilityReport stability = check_time_step(scene);
-  prepare_output_dir(options.out, options.force);
-  write_resolved_config(scene, options.out);
+  if (!resume) {
+    prepare_output_dir(options.out, options.force);
+    write_resolved_config(scene, options.out);
+  }
   World world = make_world(scene);
   RunGuard guard(scene, options.out);  // stops the run with exit code 3: run_guard.hpp
+  EnergyBudget budget(world);
+  std::vector<Vec2> force_sum(scene.walls.size());
+  std::uint64_t in_interval = 0;
+  // Where the run stands: stage index, steps done in it, steps done in all, next checkpoint.
+  std::uint64_t first_stage = 0, first_k = 0, step = 0, next_checkpoint = scene.record.checkpoint_every;
+  const std::vector<std::string> outputs{"walls.csv", "energy.csv", "trajectories.csv"};
+  if (resume) {
+    try {
+      load_world_state(*resume, world);
+      first_stage = resume->get<std::uint64_t>();
+      first_k = resume->get<std::uint64_t>();
+      step = resume->get<std::uint64_t>();
+      next_checkpoint = resume->get<std::uint64_t>();
+      in_interval = resume->get<std::uint64_t>();
+      for (Vec2& f : force_sum) f.x = resume->get<double>(), f.y = resume->get<double>();
+      EnergyBudget::State b;
+      for (EnergyState* e : {&b.start, &b.stage_start}) {
+        e->kinetic = resume->get<double>();
+        e->gravitational = resume->get<double>();
+        e->elastic = resume->get<double>();
+        EnergyLedger& l = e->ledger;
+        for (double* d : {&l.wall_work, &l.dissipated_normal, &l.dissipated_tangential, &l.dissipated_slip, &l.lost_at_opening})
+          *d = resume->get<double>();
+      }
+      b.stage_name = resume->get_string();
+      b.stages = nlohmann::json::parse(resume->get_string());
+      budget.restore(std::move(b));
+      restore_file_lengths(*resume, options.out);
+      if (!resume->done()) throw std::runtime_error("it holds more than this program reads");
+    } catch (const CheckpointError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw CheckpointError(fmt::format("{}: refused: it does not fit {}: {}", checkpoint_path(options.out).string(),
+                                        (options.out / "config.toml").string(), e.what()));
+    }
+  }
+  const CsvMode mode = resume ? CsvMode::append : CsvMode::create;
 
   std::vector<std::string> wall_columns{"time_s", "stage"};
   for (const Wall& w : scene.walls)
     for (const char* c : {"fx_N_per_m", "fy_N_per_m", "dx_m", "dy_m"}) wall_columns.push_back(w.name + "_" + c);
-  CsvWriter walls_csv(options.out / "walls.csv", wall_columns);
-  CsvWriter energy_csv(options.out / "energy.csv", energy_budget_columns());
+  CsvWriter walls_csv(options.out / "walls.csv", wall_columns, mode);
+  CsvWriter energy_csv(options.out / "energy.csv", energy_budget_columns(), mode);
   std::optional<CsvWriter> tracks;
   if (!scene.record.track.empty())
     tracks.emplace(options.out / "trajectories.csv",
-                   std::vector<std::string>{"time_s", "id", "x_m", "y_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s", "angle_rad"});
+                   std::vector<std::string>{"time_s", "id", "x_m", "y_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s", "angle_rad"},
+                   mode);
 
   const double dt = scene.settings.dt;
   const auto record_every = std::max<std::uint64_t>(1, std::uint64_t(std::llround(scene.record.interval / dt)));
@@ -49,9 +91,6 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     total_time += s.duration;
   }
   Progress progress(total_time, total_steps, options.quiet);
-  EnergyBudget budget(world);
-  std::vector<Vec2> force_sum(scene.walls.size());
-  std::uint64_t in_interval = 0;
 
   auto record = [&](const std::string& stage) {
     std::vector<CsvValue> row{world.time(), stage};
@@ -73,19 +112,49 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     in_interval = 0;
   };
 
-  record(scene.stages.empty() ? "start" : scene.stages.front().name);
-  std::uint64_t step = 0;
-  for (const Stage& stage : scene.stages) {
-    apply_stage(world, scene, stage);
-    budget.begin_stage(world, stage.name);
+  // A checkpoint at a record boundary (docs/checkpoints.md); k is the stage's steps done.
+  auto checkpoint = [&](std::uint64_t stage_index, std::uint64_t k) {
+    ByteWriter out;
+    put_header(out, {"scene", config_hash(options.out), scene.name, scene.source.string()});
+    save_world_state(out, world);
+    for (std::uint64_t v : {stage_index, k, step, next_checkpoint, in_interval}) out.put(v);
+    for (const Vec2& f : force_sum) out.put(f.x), out.put(f.y);
+    const EnergyBudget::State b = budget.state();
+    for (const EnergyState* e : {&b.start, &b.stage_start}) {
+      for (double d : {e->kinetic, e->gravitational, e->elastic, e->ledger.wall_work, e->ledger.dissipated_normal,
+                       e->ledger.dissipated_tangential, e->ledger.dissipated_slip, e->ledger.lost_at_opening})
+        out.put(d);
+    }
+    out.put(b.stage_name);
+    out.put(b.stages.dump());
+    put_file_lengths(out, options.out, outputs);
+    write_checkpoint(options.out, out.data());
+  };
+
+  if (!resume) record(scene.stages.empty() ? "start" : scene.stages.front().name);
+  for (std::size_t s = first_stage; s < scene.stages.size(); ++s) {
+    const Stage& stage = scene.stages[s];
+    const bool resumed_here = resume && s == first_stage;
+    if (!resumed_here) {
+      apply_stage(world, scene, stage);
+      budget.begin_stage(world, stage.name);
+    }
     const std::uint64_t n = stage_steps(stage, dt);
-    for (std::uint64_t k = 0; k < n; ++k) {
+    for (std::uint64_t k = resumed_here ? first_k : 0; k < n; ++k) {
       world.step();
       guard.after_step(world);
       ++step;
       ++in_interval;
       for (std::size_t w = 0; w < scene.walls.size(); ++w) force_sum[w] = force_sum[w] + world.walls()[w].force;
-      if (step % record_every == 0) record(stage.name);
+      if (step % record_every == 0) {
+        record(stage.name);
+        const bool stop = stop_requested(world.step_count());
+        if ((scene.record.checkpoint_every > 0 && step >= next_checkpoint) || stop) {
+          if (scene.record.checkpoint_every > 0) next_checkpoint = (step / scene.record.checkpoint_every + 1) * scene.record.checkpoint_every;
+          checkpoint(s, k + 1);
+          if (stop) throw_interrupted(options.out, step);
+        }
+      }
       progress.update(stage.name, world.time(), step);
     }
     budget.end_stage(world);

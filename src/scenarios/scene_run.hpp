@@ -21,7 +21,10 @@ struct RunResult {
   double particle_steps_per_second = 0.0;
 };
 
-RunResult run_scene(const Scene& scene, const RunOptions& options);
+class ByteReader;
+// With `resume` (the rest of a checkpoint's payload, scenarios/checkpoint.hpp), continues the run
+// saved in options.out instead of starting one.
+RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* resume = nullptr);
 
 // The resolved configuration, as run, beside the results.
 void write_resolved_config(const Scene& scene, const std::filesystem::path& dir);

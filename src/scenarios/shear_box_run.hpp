@@ -7,6 +7,7 @@
 
 namespace shearbox {
 
-RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options);
+// With `resume` (the rest of a checkpoint's payload), continues the run saved in options.out.
+RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, ByteReader* resume = nullptr);
 
 }  // namespace shearbox

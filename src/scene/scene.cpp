@@ -293,6 +293,8 @@ void read_stages(ConfigTable& root, Scene& scene) {
 void read_record(ConfigTable& root, Scene& scene) {
   if (auto out = root.table("output")) {
     scene.record.interval = out->number("interval", scene.record.interval, Range::positive());
+    scene.record.checkpoint_every =
+        std::uint64_t(out->integer("checkpoint_every", std::int64_t(scene.record.checkpoint_every), Range::non_negative()));
     for (std::int64_t id : out->integers("track", {}, Range::non_negative())) {
       if (std::size_t(id) >= scene.grains.size())
         out->error("track", fmt::format("names grain {}, but the scene has {} grains (ids 0 to {})", id,

@@ -41,6 +41,7 @@ struct Stage {
 struct RecordSettings {
   double interval = 0.01;                 // s between rows of the time series
   std::vector<std::uint32_t> track;       // grain ids whose trajectories are written
+  std::uint64_t checkpoint_every = 0;     // steps between checkpoints (0: only on SIGINT/SIGTERM)
 };
 
 struct Scene {

@@ -1,0 +1,56 @@
+#pragma once
+// Checkpoints and restart of a run (docs/checkpoints.md). A run takes a checkpoint at a record
+// boundary (the end of a time-series row, when the interval sums are empty) every
+// `checkpoint_every` steps, and when SIGINT or SIGTERM has arrived, after which it stops with
+// RunInterrupted (exit code 130 or 143). `shearbox resume DIR` continues it from
+// DIR/checkpoint.bin and DIR/config.toml; its outputs are bit-identical to an uninterrupted run's.
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/byte_stream.hpp"
+#include "output/checkpoint_file.hpp"
+#include "scenarios/scene_run.hpp"
+
+namespace shearbox {
+
+// SIGINT and SIGTERM set a flag that the run loops read at their next record boundary.
+void install_stop_signals();
+// Test hook: behave as if SIGTERM arrived once the world has taken `step` steps (0: never).
+void request_stop_at_step(std::uint64_t step);
+// True when the run should checkpoint and stop now (a signal arrived, or the test hook's step).
+bool stop_requested(std::uint64_t world_step);
+int stop_signal();  // the signal that asked, SIGTERM for the test hook
+
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+  int exit_code() const { return 128 + signal_; }
+
+ private:
+  int signal_;
+};
+[[noreturn]] void throw_interrupted(const std::filesystem::path& out, std::uint64_t step);
+
+// What a checkpoint starts with: which runner, of which configuration.
+struct CheckpointHeader {
+  std::string kind;            // "scene" or "shear_box"
+  std::uint64_t config_hash = 0;  // FNV-1a of DIR/config.toml
+  std::string name;            // the scene's name and source, as the run had them
+  std::string source;
+};
+void put_header(ByteWriter& out, const CheckpointHeader& h);
+CheckpointHeader get_header(ByteReader& in);
+std::uint64_t config_hash(const std::filesystem::path& dir);
+
+// Byte lengths of output files (relative to `dir`) now; on resume each is cut back to its length.
+void put_file_lengths(ByteWriter& out, const std::filesystem::path& dir, const std::vector<std::string>& files);
+void restore_file_lengths(ByteReader& in, const std::filesystem::path& dir);
+
+// `shearbox resume DIR`: continues the run whose checkpoint is DIR/checkpoint.bin (or
+// DIR/checkpoint.prev.bin with `previous`). Throws CheckpointError when it cannot be used.
+RunResult resume_run(const std::filesystem::path& dir, bool previous, bool quiet);
+
+}  // namespace shearbox

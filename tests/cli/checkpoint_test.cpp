@@ -1,0 +1,135 @@
+// Checkpoints and restart (docs/checkpoints.md): a run stopped after a checkpoint (the test hook
+// --stop-after-steps, or a real SIGTERM) and resumed writes the same bytes as a run that was never
+// stopped; a truncated or corrupted checkpoint is refused (exit code 2) and the previous one kept.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_support.hpp"
+
+namespace shearbox::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string settling = std::string(SHEARBOX_SOURCE_DIR) + "/examples/settling-bed.toml";
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+std::vector<std::string> scene_args(const std::string& out) {
+  return {"run", settling, "--out", out, "--quiet", "--set", "output.checkpoint_every=700"};
+}
+
+nlohmann::json without_timing(const fs::path& summary) {
+  nlohmann::json j = nlohmann::json::parse(read_text(summary));
+  j.erase("wall_time_s");
+  j.erase("particle_steps_per_second");
+  return j;
+}
+
+bool is_checkpoint(const fs::path& rel) { return rel.filename().string().rfind("checkpoint", 0) == 0; }
+
+// Every file of `a` is in `b` with the same bytes (summary.json without its timing), and no more.
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  std::vector<fs::path> files_a, files_b;
+  for (const auto& e : fs::recursive_directory_iterator(a))
+    if (e.is_regular_file() && !is_checkpoint(fs::relative(e.path(), a))) files_a.push_back(fs::relative(e.path(), a));
+  for (const auto& e : fs::recursive_directory_iterator(b))
+    if (e.is_regular_file() && !is_checkpoint(fs::relative(e.path(), b))) files_b.push_back(fs::relative(e.path(), b));
+  std::sort(files_a.begin(), files_a.end());
+  std::sort(files_b.begin(), files_b.end());
+  EXPECT_EQ(files_a, files_b);
+  ASSERT_FALSE(files_a.empty());
+  for (const fs::path& f : files_a) {
+    if (f == "summary.json")
+      EXPECT_EQ(without_timing(a / f), without_timing(b / f));
+    else
+      EXPECT_TRUE(read_text(a / f) == read_text(b / f)) << f << " differs";
+  }
+}
+
+TEST(Checkpoint, SceneStoppedAndResumedIsBitIdentical) {
+  CliTempDir dir;
+  ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
+  const ProgramResult stopped = run_program(with(scene_args("B"), {"--stop-after-steps", "1650"}), dir.path());
+  EXPECT_EQ(stopped.exit_code, 143) << stopped.output;
+  EXPECT_NE(stopped.output.find("shearbox resume B"), std::string::npos) << stopped.output;
+  EXPECT_TRUE(fs::exists(dir / "B/checkpoint.bin"));
+  EXPECT_TRUE(fs::exists(dir / "B/checkpoint.prev.bin"));
+  EXPECT_FALSE(fs::exists(dir / "B/summary.json"));
+  const ProgramResult resumed = run_program({"resume", "B", "--quiet"}, dir.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_results(dir / "A", dir / "B");
+}
+
+TEST(Checkpoint, RealSigtermThenResume) {
+  CliTempDir dir;
+  ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const fs::path out = dir / "B";
+    ::execl(SHEARBOX_BINARY, SHEARBOX_BINARY, "run", settling.c_str(), "--out", out.c_str(), "--quiet", "--set",
+            "output.checkpoint_every=700", "--threads", "1", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(dir / "B/checkpoint.bin") && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run ended before the signal arrived";
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  const ProgramResult resumed = run_program({"resume", "B", "--quiet"}, dir.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_results(dir / "A", dir / "B");
+}
+
+TEST(Checkpoint, CorruptedOrTruncatedIsRefusedAndPreviousKept) {
+  CliTempDir dir;
+  ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
+  ASSERT_EQ(run_program(with(scene_args("B"), {"--stop-after-steps", "2000"}), dir.path()).exit_code, 143);
+  const fs::path ckpt = dir / "B/checkpoint.bin";
+  const std::string good = read_text(ckpt);
+  const std::string walls_before = read_text(dir / "B/walls.csv");
+
+  std::string flipped = good;
+  flipped[flipped.size() / 2] = char(flipped[flipped.size() / 2] ^ 0x10);
+  write_text(ckpt, flipped);
+  ProgramResult r = run_program({"resume", "B", "--quiet"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.bin"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("corrupted"), std::string::npos) << r.output;
+
+  write_text(ckpt, good.substr(0, good.size() - 100));
+  r = run_program({"resume", "B", "--quiet"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+
+  write_text(ckpt, "");
+  r = run_program({"resume", "B", "--quiet"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(read_text(dir / "B/walls.csv"), walls_before);  // nothing touched by a refused resume
+
+  // The previous checkpoint is intact and continues the run to the same bytes.
+  r = run_program({"resume", "B", "--previous", "--quiet"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_results(dir / "A", dir / "B");
+}
+
+}  // namespace
+}  // namespace shearbox::test
