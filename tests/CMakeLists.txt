@@ -21,7 +21,8 @@ foreach(layer engine measure output scene scenarios cli)
     shearbox_warnings(test_${layer})
     # Label "sanitize": the tests fast enough to run under AddressSanitizer and
     # UndefinedBehaviorSanitizer (`make test-sanitize`, .ci/run); the slow ones, listed here as a
-    # gtest filter, run in the plain build only.
+    # gtest filter, run in the plain build only. (A list in gtest_discover_tests' PROPERTIES loses
+    # its second item, so the labels are set by sanitize_labels.cmake, included after discovery.)
     set(slow "")
     if(layer STREQUAL "engine")
       set(slow "Settling.*:Energy.*")
@@ -29,15 +30,20 @@ foreach(layer engine measure output scene scenarios cli)
       set(slow "NormalLoad*:ReducedShearBoxConverged.*")
     endif()
     if(slow)
-      gtest_discover_tests(test_${layer} TEST_FILTER "-${slow}" DISCOVERY_TIMEOUT 60
-                           PROPERTIES TIMEOUT 900 LABELS "${layer};sanitize")
+      gtest_discover_tests(test_${layer} TEST_FILTER "-${slow}" TEST_LIST ${layer}_fast_tests DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 900 LABELS ${layer})
       gtest_discover_tests(test_${layer} TEST_FILTER "${slow}" DISCOVERY_TIMEOUT 60
                            PROPERTIES TIMEOUT 900 LABELS ${layer})
     else()
-      gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS "${layer};sanitize")
+      gtest_discover_tests(test_${layer} TEST_LIST ${layer}_fast_tests DISCOVERY_TIMEOUT 60
+                           PROPERTIES TIMEOUT 900 LABELS ${layer})
     endif()
+    string(APPEND sanitize_labels "if(${layer}_fast_tests)\n"
+           "  set_tests_properties(\${${layer}_fast_tests} PROPERTIES LABELS \"${layer};sanitize\")\nendif()\n")
   endif()
 endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake "${sanitize_labels}")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)
 
 # The series over MPI ranks gives the same results as on threads.
 add_test(NAME mpi_sweep_equals_threaded COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh ${CMAKE_BINARY_DIR}/shearbox ${CMAKE_SOURCE_DIR})
