@@ -51,12 +51,10 @@ int command_run(const CommandOptions& o) {
                 e.runs.size(), e.wall_time_s, e.out.string().c_str());
     return 0;
   }
-  // SIGINT/SIGTERM: checkpoint at the next record, then stop (docs/checkpoints.md). The shear-box
-  // run takes no checkpoints yet, so there the signals keep their default action.
-  if (!shear_box) {
-    install_stop_signals();
-    request_stop_at_step(o.stop_after_steps);
-  }
+  // SIGINT/SIGTERM: checkpoint at the next record, then stop (docs/checkpoints.md); general
+  // scenes and shear-box runs alike (not --seeds, above).
+  install_stop_signals();
+  request_stop_at_step(o.stop_after_steps);
   const ShearBoxScene box = shear_box ? load_shear_box(config, o.overrides) : ShearBoxScene{};
   const Scene scene = shear_box ? box.scene : load_scene(config, o.overrides);
   RunOptions run;

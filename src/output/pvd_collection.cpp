@@ -42,17 +42,26 @@ void PvdCollection::add(double time_s, const std::filesystem::path& dataset) {
 
   std::vector<Entry> next = entries_;
   next.push_back({time_s, relative.generic_string()});
+  // The list grows only once the file holding it is written, so a failed add can be retried.
+  write(next);
+  entries_ = std::move(next);
+}
+
+void PvdCollection::restore(std::vector<Entry> entries) {
+  write(entries);
+  entries_ = std::move(entries);
+}
+
+void PvdCollection::write(const std::vector<Entry>& entries) const {
   std::string text =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
-  for (const Entry& e : next)
+  for (const Entry& e : entries)
     fmt::format_to(std::back_inserter(text), "    <DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>\n",
                    e.time_s, xml_escape(e.file));
   text += "  </Collection>\n</VTKFile>\n";
-  // The list grows only once the file holding it is written, so a failed add can be retried.
   write_file_atomically(path_, text);
-  entries_ = std::move(next);
 }
 
 }  // namespace shearbox

@@ -21,10 +21,15 @@ class PvdCollection {
   // or one relative to the working directory is converted) so that the results folder can move.
   void add(double time_s, const std::filesystem::path& dataset);
 
+  // Resuming a run (docs/checkpoints.md): the collection as it was, written out again at once, so
+  // that the .pvd names exactly these datasets whatever a later, abandoned part of the run added.
+  void restore(std::vector<Entry> entries);
+
   const std::vector<Entry>& entries() const { return entries_; }
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  void write(const std::vector<Entry>& entries) const;
   std::filesystem::path path_;
   std::vector<Entry> entries_;
 };

@@ -43,6 +43,28 @@ void EnergyBudget::end_stage(const World& world) {
   };
 }
 
+void EnergyBudget::save(ByteWriter& out) const {
+  for (const EnergyState* e : {&start_, &stage_start_})
+    for (double d : {e->kinetic, e->gravitational, e->elastic, e->ledger.wall_work, e->ledger.dissipated_normal,
+                     e->ledger.dissipated_tangential, e->ledger.dissipated_slip, e->ledger.lost_at_opening})
+      out.put(d);
+  out.put(stage_name_);
+  out.put(stages_.dump());
+}
+
+void EnergyBudget::load(ByteReader& in) {
+  for (EnergyState* e : {&start_, &stage_start_}) {
+    e->kinetic = in.get<double>();
+    e->gravitational = in.get<double>();
+    e->elastic = in.get<double>();
+    EnergyLedger& l = e->ledger;
+    for (double* d : {&l.wall_work, &l.dissipated_normal, &l.dissipated_tangential, &l.dissipated_slip, &l.lost_at_opening})
+      *d = in.get<double>();
+  }
+  stage_name_ = in.get_string();
+  stages_ = nlohmann::json::parse(in.get_string());
+}
+
 std::vector<std::string> energy_budget_columns() {
   return {"time_s",
           "energy_kinetic_J_per_m",

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/byte_stream.hpp"
 #include "engine/world.hpp"
 #include "output/csv_writer.hpp"
 
@@ -47,6 +48,9 @@ class EnergyBudget {
     stage_name_ = std::move(s.stage_name);
     stages_ = std::move(s.stages);
   }
+  // The same in a checkpoint's bytes (the layout run_scene writes too).
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   EnergyState start_, stage_start_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/world_state.hpp"
+
 namespace shearbox {
 
 void FailureTracker::add(double displacement, double upper_sum, const World& world) {
@@ -27,6 +29,51 @@ void FailureTracker::add(double displacement, double upper_sum, const World& wor
     dense_.emplace(displacement, world);
   }
   best_ = d;
+}
+
+void FailureTracker::save(ByteWriter& out) const {
+  out.put_vector(x_);
+  out.put_vector(y_);
+  out.put(std::uint64_t(best_.peak_index));
+  out.put(best_.peak_x);
+  out.put(best_.drop);
+  out.put(best_.drop_fraction);
+  out.put(std::uint64_t(best_.trough_index));
+  out.put(last_kept_);
+  out.put(std::uint64_t(recent_.size()));
+  for (const auto& [d, w] : recent_) {
+    out.put(d);
+    save_world_state(out, w);
+  }
+  out.put(std::uint64_t(dense_.size()));
+  for (const auto& [d, w] : dense_) {
+    out.put(d);
+    save_world_state(out, w);
+  }
+}
+
+void FailureTracker::load(ByteReader& in, const World& like) {
+  x_ = in.get_vector<double>();
+  y_ = in.get_vector<double>();
+  best_.peak_index = std::size_t(in.get<std::uint64_t>());
+  best_.peak_x = in.get<double>();
+  best_.drop = in.get<double>();
+  best_.drop_fraction = in.get<double>();
+  best_.trough_index = std::size_t(in.get<std::uint64_t>());
+  last_kept_ = in.get<double>();
+  recent_.clear();
+  dense_.clear();
+  for (auto n = in.get<std::uint64_t>(); n > 0; --n) {
+    const double d = in.get<double>();
+    recent_.emplace_back(d, like);
+    load_world_state(in, recent_.back().second);
+  }
+  for (auto n = in.get<std::uint64_t>(); n > 0; --n) {
+    const double d = in.get<double>();
+    World w = like;
+    load_world_state(in, w);
+    dense_.emplace(d, std::move(w));
+  }
 }
 
 }  // namespace shearbox

@@ -7,6 +7,7 @@
 #include <map>
 #include <vector>
 
+#include "engine/byte_stream.hpp"
 #include "engine/world.hpp"
 #include "measure/critical_failure.hpp"
 
@@ -25,6 +26,11 @@ class FailureTracker {
   double displacement() const { return found() ? x_[best_.peak_index] : 0.0; }
   // The kept states around the best peak, by displacement (m).
   const std::map<double, World>& dense_states() const { return dense_; }
+
+  // Checkpoints: the series, the best drop and the kept states (engine/world_state.hpp); `like`
+  // is a World of the same configuration that the kept states are loaded into copies of.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in, const World& like);
 
  private:
   double window_, halfwidth_, spacing_;

@@ -4,6 +4,7 @@
 // normal stress (or it stops the lid, to hold its height).
 #include <nlohmann/json.hpp>
 
+#include "engine/byte_stream.hpp"
 #include "engine/world.hpp"
 #include "scenarios/shear_box.hpp"
 
@@ -18,6 +19,15 @@ class LidServo {
   // hold_stress: servo on the target stress; otherwise the lid stays where it is.
   void drive(World& world, bool hold_stress);
   nlohmann::json summary(const Scene& scene) const;
+  // Checkpoints: the smoothed force and the integral term.
+  void save(ByteWriter& out) const {
+    out.put(force_);
+    out.put(integral_);
+  }
+  void load(ByteReader& in) {
+    force_ = in.get<double>();
+    integral_ = in.get<double>();
+  }
 
  private:
   const ShearBoxSpec& spec_;

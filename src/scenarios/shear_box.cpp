@@ -51,6 +51,8 @@ ShearBoxSpec read_shear_box(ConfigTable& t) {
     s.failure_every = r->number("failure_every", s.failure_every, Range::positive());
     s.failure_window = r->number("failure_window", s.failure_window, Range::positive());
     s.fast_sample_every = std::size_t(r->integer("fast_sample_every", std::int64_t(s.fast_sample_every), Range{1, 1e6}));
+    s.checkpoint_every =
+        std::uint64_t(r->integer("checkpoint_every", std::int64_t(s.checkpoint_every), Range::non_negative()));
     r->finish();
   }
   // Relations between the dimensions.

@@ -55,6 +55,7 @@ struct ShearBoxSpec {
   double failure_every = 1e-5;        // m between the dense ones
   double failure_window = 2e-4;       // m: the drop of the critical failure is sought within this
   std::size_t fast_sample_every = 10; // steps between samples of the fastest grains
+  std::uint64_t checkpoint_every = 0; // steps between checkpoints (0: only on SIGINT/SIGTERM): docs/checkpoints.md
   LidSpec lid;
 
   double diameter() const { return 2.0 * radius; }

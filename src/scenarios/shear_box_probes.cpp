@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "measure/free_surface.hpp"
 #include "measure/love_weber.hpp"
@@ -26,6 +27,53 @@ ShearBoxProbes::ShearBoxProbes(const ShearBoxSpec& spec, const ShearBoxWalls& wa
   for (std::size_t i = 0; i < g.size(); ++i) upper_[g.id[i]] = g.pos[i].y > spec_.shear_plane;
   interval_.momentum_start = upper_momentum(world);
   budget_.begin_stage(world, "consolidation");
+}
+
+void ShearBoxProbes::save(ByteWriter& out) const {
+  const Interval& in = interval_;
+  out.put(in.steps);
+  for (double d : {in.shear_force, in.sum_upper, in.sum_lower, in.kinetic, in.plane, in.left, in.right, in.lips, in.flux,
+                   in.plane_y, in.upper_box_x, in.lid_y_force, in.fast_p95, in.fast_centroid.x, in.fast_centroid.y,
+                   in.momentum_start})
+    out.put(d);
+  out.put_vector(in.wall_force);
+  out.put(in.crossed_down);
+  out.put(in.crossed_up);
+  budget_.save(out);
+  out.put_vector(upper_);
+  for (double d : {upper_window_.x0, upper_window_.y0, upper_window_.x1, upper_window_.y1}) out.put(d);
+  out.put(shearing_);
+  for (double d : {interval_start_time_, last_upper_sum_, last_fast_centroid_.x, last_fast_centroid_.y, balance_abs_residual_,
+                   balance_abs_terms_, lid_start_y_})
+    out.put(d);
+  const Stresses& st = last_stresses_;
+  for (double d : {st.wall, st.upper_box, st.plane, st.normal_plane, st.lid, st.lid_displacement, st.inertial}) out.put(d);
+}
+
+void ShearBoxProbes::load(ByteReader& in) {
+  Interval& v = interval_;
+  v.steps = in.get<std::uint64_t>();
+  for (double* d : {&v.shear_force, &v.sum_upper, &v.sum_lower, &v.kinetic, &v.plane, &v.left, &v.right, &v.lips, &v.flux,
+                    &v.plane_y, &v.upper_box_x, &v.lid_y_force, &v.fast_p95, &v.fast_centroid.x, &v.fast_centroid.y,
+                    &v.momentum_start})
+    *d = in.get<double>();
+  std::vector<Vec2> wall_force = in.get_vector<Vec2>();
+  if (wall_force.size() != v.wall_force.size()) throw std::runtime_error("the probes' wall count differs");
+  v.wall_force = std::move(wall_force);
+  v.crossed_down = in.get<std::int64_t>();
+  v.crossed_up = in.get<std::int64_t>();
+  budget_.load(in);
+  std::vector<std::uint8_t> upper = in.get_vector<std::uint8_t>();
+  if (upper.size() != upper_.size()) throw std::runtime_error("the probes' grain count differs");
+  upper_ = std::move(upper);
+  for (double* d : {&upper_window_.x0, &upper_window_.y0, &upper_window_.x1, &upper_window_.y1}) *d = in.get<double>();
+  shearing_ = in.get_bool();
+  for (double* d : {&interval_start_time_, &last_upper_sum_, &last_fast_centroid_.x, &last_fast_centroid_.y,
+                    &balance_abs_residual_, &balance_abs_terms_, &lid_start_y_})
+    *d = in.get<double>();
+  Stresses& st = last_stresses_;
+  for (double* d : {&st.wall, &st.upper_box, &st.plane, &st.normal_plane, &st.lid, &st.lid_displacement, &st.inertial})
+    *d = in.get<double>();
 }
 
 std::vector<std::string> ShearBoxProbes::columns() const {

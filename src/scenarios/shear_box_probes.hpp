@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/byte_stream.hpp"
 #include "engine/world.hpp"
 #include "measure/window.hpp"
 #include "output/csv_writer.hpp"
@@ -38,6 +39,9 @@ class ShearBoxProbes {
   };
   const Stresses& last_stresses() const { return last_stresses_; }
   EnergyBudget& budget() { return budget_; }
+  // Checkpoints (scenarios/checkpoint.hpp): everything the probes hold that the World does not.
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   struct Interval {

@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/world_state.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
 #include "output/pvd_collection.hpp"
 #include "output/snapshot_writer.hpp"
+#include "scenarios/checkpoint.hpp"
 #include "scenarios/failure_tracker.hpp"
 #include "scenarios/lid_servo.hpp"
 #include "scenarios/shear_results.hpp"
@@ -26,12 +28,46 @@ namespace {
 // Snapshot files, their index and the two ParaView collections, kept in step.
 class SnapshotLog {
  public:
-  explicit SnapshotLog(const std::filesystem::path& out)
+  SnapshotLog(const std::filesystem::path& out, CsvMode mode)
       : folder_(out / "snapshots"),
         index_((std::filesystem::create_directories(folder_), folder_ / "index.csv"),
-               {"index", "time_s", "shear_displacement_mm", "label"}),
+               {"index", "time_s", "shear_displacement_mm", "label"}, mode),
         grains_(out / "grains.pvd"),
         contacts_(out / "contacts.pvd") {}
+
+  // Checkpoints: the next index and both collections' entries (index.csv is cut back and
+  // appended to like the other files).
+  struct Saved {
+    int next = 0;
+    std::vector<PvdCollection::Entry> grains, contacts;
+  };
+  static Saved read(ByteReader& in) {
+    Saved s;
+    s.next = in.get<int>();
+    for (auto* list : {&s.grains, &s.contacts}) {
+      const auto n = std::size_t(in.get<std::uint64_t>());
+      for (std::size_t k = 0; k < n; ++k) {
+        const double t = in.get<double>();
+        list->push_back({t, in.get_string()});
+      }
+    }
+    return s;
+  }
+  void restore(Saved s) {
+    next_ = s.next;
+    grains_.restore(std::move(s.grains));
+    contacts_.restore(std::move(s.contacts));
+  }
+  void save(ByteWriter& out) const {
+    out.put(next_);
+    for (const PvdCollection* c : {&grains_, &contacts_}) {
+      out.put(std::uint64_t(c->entries().size()));
+      for (const PvdCollection::Entry& e : c->entries()) {
+        out.put(e.time_s);
+        out.put(e.file);
+      }
+    }
+  }
 
   void write(const World& world, const ShearBoxSpec& spec, double displacement, const std::string& label) {
     const SnapshotPaths paths{folder_, next_};
@@ -68,19 +104,18 @@ void assign_layers(World& world, double thickness, std::vector<std::int32_t>& by
 }  // namespace
 
 RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, ByteReader* resume) {
-  if (resume) throw CheckpointError("resuming a shear-box run is not implemented yet");
   const Scene& scene = box.scene;
   const ShearBoxSpec& spec = box.spec;
   const StabilityReport stability = check_time_step(scene);
-  prepare_output_dir(options.out, options.force);
-  write_resolved_config(scene, options.out);
+  if (!resume) {
+    prepare_output_dir(options.out, options.force);
+    write_resolved_config(scene, options.out);
+  }
   World world = make_world(scene);
   RunGuard guard(scene, options.out);  // stops the run with exit code 3: run_guard.hpp
   World initial = world;
 
   ShearBoxProbes probes(spec, box.walls, world);
-  CsvWriter series(options.out / "timeseries.csv", probes.columns());
-  SnapshotLog snapshots(options.out);
   FailureTracker failure(spec.failure_window, spec.failure_halfwidth, spec.failure_every);
   std::vector<std::pair<double, Vec2>> fast_centroids;
 
@@ -93,36 +128,111 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     total_time += st.duration;
     if (st.name == "shear") shear_stage = &st;
   }
-  Progress progress(total_time, total_steps, options.quiet);
+  // The stages before shear run first; shear is stage `shear_index` (stages.size(): none).
+  const std::size_t shear_index = shear_stage ? std::size_t(shear_stage - scene.stages.data()) : scene.stages.size();
   std::uint64_t step = 0;
   LidServo lid(spec, box.walls, scene);
+  std::uint32_t grain_material = 0;
+  for (std::size_t m = 0; m < scene.materials.size(); ++m)
+    if (scene.materials[m].name == spec.grain_material) grain_material = std::uint32_t(m);
+  ShearResults results(scene.laws.has(grain_material, grain_material) ? scene.laws.get(grain_material, grain_material).kn : 0.0);
+
+  // Where the run stands (docs/checkpoints.md): stage index and steps done in it, whether the
+  // shear has begun (the initial snapshot written), the next checkpoint's step.
+  std::uint64_t first_stage = 0, first_k = 0, next_checkpoint = spec.checkpoint_every;
+  bool shear_started = false;
+  const std::vector<std::string> outputs{"timeseries.csv", "snapshots/index.csv"};
+  SnapshotLog::Saved saved_snapshots;
+  if (resume) {
+    try {
+      const World like = world;  // what the failure tracker's states are loaded into
+      load_world_state(*resume, world);
+      first_stage = resume->get<std::uint64_t>();
+      first_k = resume->get<std::uint64_t>();
+      step = resume->get<std::uint64_t>();
+      next_checkpoint = resume->get<std::uint64_t>();
+      shear_started = resume->get_bool();
+      if (shear_started ? first_stage != shear_index : first_stage >= shear_index)
+        throw std::runtime_error("its stage does not fit the configuration's stages");
+      if (!shear_started) load_world_state(*resume, initial);
+      probes.load(*resume);
+      lid.load(*resume);
+      results.load(*resume);
+      failure.load(*resume, like);
+      fast_centroids.resize(std::size_t(resume->get<std::uint64_t>()));
+      for (auto& [d, c] : fast_centroids) {
+        d = resume->get<double>();
+        c.x = resume->get<double>();
+        c.y = resume->get<double>();
+      }
+      saved_snapshots = SnapshotLog::read(*resume);
+      restore_file_lengths(*resume, options.out);
+      if (!resume->done()) throw std::runtime_error("it holds more than this program reads");
+    } catch (const CheckpointError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw CheckpointError(fmt::format("{}: refused: it does not fit {}: {}", checkpoint_path(options.out).string(),
+                                        (options.out / "config.toml").string(), e.what()));
+    }
+  }
+  const CsvMode mode = resume ? CsvMode::append : CsvMode::create;
+  CsvWriter series(options.out / "timeseries.csv", probes.columns(), mode);
+  SnapshotLog snapshots(options.out, mode);
+  if (resume) snapshots.restore(std::move(saved_snapshots));
+  Progress progress(total_time, total_steps, options.quiet);
+
+  // A checkpoint at a record boundary (the probes' interval just ended); k: the stage's steps done.
+  auto checkpoint = [&](std::uint64_t stage_index, std::uint64_t k, bool in_shear) {
+    ByteWriter out;
+    put_header(out, {"shear_box", config_hash(options.out), scene.name, scene.source.string()});
+    save_world_state(out, world);
+    for (std::uint64_t v : {stage_index, k, step, next_checkpoint}) out.put(v);
+    out.put(in_shear);
+    if (!in_shear) save_world_state(out, initial);  // its snapshot is written at the start of shear
+    probes.save(out);
+    lid.save(out);
+    results.save(out);
+    failure.save(out);
+    out.put(std::uint64_t(fast_centroids.size()));
+    for (const auto& [d, c] : fast_centroids) out.put(d), out.put(c.x), out.put(c.y);
+    snapshots.save(out);
+    put_file_lengths(out, options.out, outputs);
+    write_checkpoint(options.out, out.data());
+  };
+  auto at_record = [&](std::uint64_t stage_index, std::uint64_t k, bool in_shear) {
+    const bool stop = stop_requested(world.step_count());
+    const std::uint64_t every = spec.checkpoint_every;
+    if ((every > 0 && step >= next_checkpoint) || stop) {
+      if (every > 0) next_checkpoint = (step / every + 1) * every;
+      checkpoint(stage_index, k, in_shear);
+      if (stop) throw_interrupted(options.out, step);
+    }
+  };
 
   // Consolidation, and loading under the lid if there is one, recorded by time.
   const auto every_time = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_time / dt)));
-  for (const Stage& stage : scene.stages) {
-    if (&stage == shear_stage) break;
-    apply_stage(world, scene, stage);
-    if (stage.name == "loading") lid.lower_onto_bed(world);
+  for (std::size_t s = resume ? std::size_t(first_stage) : 0; !shear_started && s < shear_index; ++s) {
+    const Stage& stage = scene.stages[s];
+    const bool resumed_here = resume && s == first_stage;
+    if (!resumed_here) {
+      apply_stage(world, scene, stage);
+      if (stage.name == "loading") lid.lower_onto_bed(world);
+    }
     const std::uint64_t n = stage_steps(stage, dt);
-    for (std::uint64_t k = 1; k <= n; ++k) {
+    for (std::uint64_t k = resumed_here ? first_k + 1 : 1; k <= n; ++k) {
       if (stage.name == "loading") lid.drive(world, true);
       world.step();
       guard.after_step(world);
       probes.after_step(world);
-      if (k % every_time == 0 || k == n) series.row(probes.row(world, stage.name, 0.0));
-      progress.update(stage.name, world.time(), ++step);
+      ++step;
+      const bool boundary = k % every_time == 0 || k == n;
+      if (boundary) series.row(probes.row(world, stage.name, 0.0));
+      progress.update(stage.name, world.time(), step);
+      if (boundary) at_record(s, k, false);
     }
   }
 
-  // The layers are counted at the start of shear and painted on the initial state too.
-  std::vector<std::int32_t> layer;
-  assign_layers(world, spec.layer_thickness, layer);
-  for (std::size_t i = 0; i < initial.grains().size(); ++i) initial.grains().tag[i] = layer[initial.grains().id[i]];
-  snapshots.write(initial, spec, 0.0, "initial");
-  probes.begin_shear(world);
-
-  // Shear, recorded by displacement; snapshots at the listed displacements and every so often.
-  const std::uint64_t shear_steps = shear_stage ? stage_steps(*shear_stage, dt) : 0;
+  // Snapshots at the listed displacements and every so often.
   std::map<std::uint64_t, std::string> snapshot_steps;
   const double step_shift = spec.shear_speed * dt;
   for (double d = 0.0; d <= spec.shear_distance * (1.0 + 1e-9); d += spec.snapshot_every)
@@ -130,20 +240,29 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   for (double d : spec.snapshot_at)
     if (d <= spec.shear_distance * (1.0 + 1e-9)) snapshot_steps[std::uint64_t(std::llround(d / step_shift))] = displacement_label(d);
   auto shear_displacement = [&] { return std::abs(world.walls()[box.walls.floor].displacement.x); };
-  if (snapshot_steps.count(0)) snapshots.write(world, spec, 0.0, snapshot_steps[0]);
 
-  if (shear_stage) apply_stage(world, scene, *shear_stage);
+  if (!shear_started) {
+    // The layers are counted at the start of shear and painted on the initial state too.
+    std::vector<std::int32_t> layer;
+    assign_layers(world, spec.layer_thickness, layer);
+    for (std::size_t i = 0; i < initial.grains().size(); ++i) initial.grains().tag[i] = layer[initial.grains().id[i]];
+    snapshots.write(initial, spec, 0.0, "initial");
+    probes.begin_shear(world);
+    if (snapshot_steps.count(0)) snapshots.write(world, spec, 0.0, snapshot_steps[0]);
+    if (shear_stage) apply_stage(world, scene, *shear_stage);
+  }
+
+  // Shear, recorded by displacement.
+  const std::uint64_t shear_steps = shear_stage ? stage_steps(*shear_stage, dt) : 0;
   const auto every_shift = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_displacement / step_shift)));
-  std::uint32_t grain_material = 0;
-  for (std::size_t m = 0; m < scene.materials.size(); ++m)
-    if (scene.materials[m].name == spec.grain_material) grain_material = std::uint32_t(m);
-  ShearResults results(scene.laws.has(grain_material, grain_material) ? scene.laws.get(grain_material, grain_material).kn : 0.0);
-  for (std::uint64_t k = 1; k <= shear_steps; ++k) {
+  for (std::uint64_t k = shear_started ? first_k + 1 : 1; k <= shear_steps; ++k) {
     lid.drive(world, spec.lid.mode == LidSpec::Mode::stress);
     world.step();
     guard.after_step(world);
     probes.after_step(world);
-    if (k % every_shift == 0 || k == shear_steps) {
+    ++step;
+    const bool boundary = k % every_shift == 0 || k == shear_steps;
+    if (boundary) {
       const double d = shear_displacement();
       series.row(probes.row(world, "shear", d));
       failure.add(d, probes.last_upper_sum(), world);
@@ -152,7 +271,8 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     }
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
       snapshots.write(world, spec, shear_displacement(), it->second);
-    progress.update("shear", world.time(), ++step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
+    progress.update("shear", world.time(), step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
+    if (boundary) at_record(shear_index, k, true);
   }
   progress.finish();
   probes.budget().end_stage(world);

@@ -1,0 +1,101 @@
+// Checkpoints of the shear-box run (docs/checkpoints.md): a reduced box stopped (the test hook
+// --stop-after-steps) during consolidation, or during shear once the failure tracker holds its
+// World copies, and resumed writes every file with the same bytes as a run never stopped; a
+// corrupted checkpoint is refused (exit code 2).
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_support.hpp"
+
+namespace shearbox::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 300 grains, 0.2 s of consolidation (2000 steps, a row every 100), 0.5 mm of shear (5000 steps,
+// a row every 100); a checkpoint every 1000 steps.
+std::vector<std::string> box_args(const std::string& out, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a{"run", std::string(SHEARBOX_SOURCE_DIR) + "/configs/paper.toml", "--out", out, "--quiet",
+                             "--set", "shear_box.grain_count=300", "shear_box.width=0.02", "shear_box.shear_plane=0.008",
+                             "shear_box.height=0.04", "shear_box.consolidation=0.2", "shear_box.shear_distance=5e-4",
+                             "shear_box.record.checkpoint_every=1000"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+nlohmann::json without_timing(const fs::path& summary) {
+  nlohmann::json j = nlohmann::json::parse(read_text(summary));
+  j.erase("wall_time_s");
+  j.erase("particle_steps_per_second");
+  return j;
+}
+
+std::vector<fs::path> result_files(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().filename().string().rfind("checkpoint", 0) != 0)
+      files.push_back(fs::relative(e.path(), dir));
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Every file of `a` is in `b` with the same bytes (summary.json without its timing), and no more.
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  const std::vector<fs::path> files = result_files(a);
+  EXPECT_EQ(files, result_files(b));
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& f : files) {
+    if (f == "summary.json")
+      EXPECT_EQ(without_timing(a / f), without_timing(b / f));
+    else
+      EXPECT_TRUE(read_text(a / f) == read_text(b / f)) << f << " differs";
+  }
+}
+
+void stop_resume_and_compare(std::uint64_t stop_at) {
+  CliTempDir dir;
+  ASSERT_EQ(run_program(box_args("A"), dir.path()).exit_code, 0);
+  ASSERT_FALSE(without_timing(dir / "A/summary.json")["critical_failure"].is_null());  // dense snapshots written
+  const ProgramResult stopped = run_program(box_args("B", {"--stop-after-steps", std::to_string(stop_at)}), dir.path());
+  EXPECT_EQ(stopped.exit_code, 143) << stopped.output;
+  EXPECT_NE(stopped.output.find("shearbox resume B"), std::string::npos) << stopped.output;
+  EXPECT_TRUE(fs::exists(dir / "B/checkpoint.bin"));
+  EXPECT_FALSE(fs::exists(dir / "B/summary.json"));
+  const ProgramResult resumed = run_program({"resume", "B", "--quiet"}, dir.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expect_same_results(dir / "A", dir / "B");
+}
+
+TEST(ShearBoxCheckpoint, StoppedInConsolidationAndResumedIsBitIdentical) {
+  stop_resume_and_compare(1250);  // the checkpoint at the row of step 1300, before the initial snapshot
+}
+
+TEST(ShearBoxCheckpoint, StoppedInShearAndResumedIsBitIdentical) {
+  // Shear begins at step 2000; the critical failure is near 0.28 mm (step 4800): at step 5600 the
+  // failure tracker holds its recent states and the dense ones around the peak.
+  stop_resume_and_compare(5550);
+}
+
+TEST(ShearBoxCheckpoint, CorruptedIsRefused) {
+  CliTempDir dir;
+  ASSERT_EQ(run_program(box_args("B", {"--stop-after-steps", "3000"}), dir.path()).exit_code, 143);
+  const fs::path ckpt = dir / "B/checkpoint.bin";
+  const std::string series_before = read_text(dir / "B/timeseries.csv");
+  std::string flipped = read_text(ckpt);
+  flipped[flipped.size() / 3] = char(flipped[flipped.size() / 3] ^ 0x04);
+  write_text(ckpt, flipped);
+  const ProgramResult r = run_program({"resume", "B", "--quiet"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("checkpoint.bin"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("corrupted"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(dir / "B/timeseries.csv"), series_before);  // nothing touched
+  EXPECT_FALSE(fs::exists(dir / "B/summary.json"));
+}
+
+}  // namespace
+}  // namespace shearbox::test
