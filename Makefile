@@ -22,11 +22,13 @@ run: build
 test: build
 	@ctest --preset release -j $(JOBS)
 
-# The suite under AddressSanitizer and UndefinedBehaviorSanitizer (.ci/run runs it too).
+# The fast tests (label sanitize: all but the slow settling and shear-box runs) under
+# AddressSanitizer and UndefinedBehaviorSanitizer, and the scene parser under libFuzzer (label
+# fuzz, 20000 inputs). .ci/run runs it after make test.
 test-sanitize: setup
 	@cmake --preset sanitize >/dev/null
 	@cmake --build --preset sanitize -j $(JOBS)
-	@ctest --preset sanitize -j $(JOBS) -L sanitize
+	@ctest --preset sanitize -j $(JOBS) -L 'sanitize|fuzz'
 
 bench: build
 	@bash bench/run-all.sh $(BUILD)

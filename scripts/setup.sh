@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev      # tests and benchmarks
   libomp-dev                                      # OpenMP runtime headers (g++ ships libgomp)
   python3-numpy python3-matplotlib python3-scipy  # figures and report, through /usr/bin/python3
+  clang libclang-rt-14-dev                        # the libFuzzer target (fuzz/, make test-sanitize)
   openmpi-bin libopenmpi-dev                      # shearbox sweep over MPI ranks
 )
 [ "${SHEARBOX_WITH_LAMMPS:-0}" = 1 ] && packages+=(lammps)

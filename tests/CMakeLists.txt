@@ -45,6 +45,13 @@ endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake "${sanitize_labels}")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/sanitize_labels.cmake)
 
+# The scene parser under libFuzzer (fuzz/run-fuzz.sh builds it with clang++): 20000 inputs grown
+# from fuzz/corpus/, passing when none crashes. On with SHEARBOX_FUZZ (the sanitize preset).
+if(SHEARBOX_FUZZ)
+  add_test(NAME fuzz_scene_parser COMMAND bash ${CMAKE_SOURCE_DIR}/fuzz/run-fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 20000)
+  set_tests_properties(fuzz_scene_parser PROPERTIES TIMEOUT 900 LABELS fuzz)
+endif()
+
 # The series over MPI ranks gives the same results as on threads.
 add_test(NAME mpi_sweep_equals_threaded COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh ${CMAKE_BINARY_DIR}/shearbox ${CMAKE_SOURCE_DIR})
 set_tests_properties(mpi_sweep_equals_threaded PROPERTIES TIMEOUT 900 LABELS scenarios)
