@@ -57,6 +57,7 @@ int command_run(const CommandOptions& o) {
   request_stop_at_step(o.stop_after_steps);
   const ShearBoxScene box = shear_box ? load_shear_box(config, o.overrides) : ShearBoxScene{};
   const Scene scene = shear_box ? box.scene : load_scene(config, o.overrides);
+  set_threads(o.threads > 0 ? o.threads : scene.threads);  // the command line wins over [simulation] threads
   RunOptions run;
   run.out = o.out.empty() ? std::filesystem::path("results") / scene.name : o.out;
   run.force = o.force;
