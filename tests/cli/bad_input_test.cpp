@@ -4,6 +4,7 @@
 // `check` and by `run --out`, and the run must leave no output folder behind.
 #include <algorithm>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,6 +69,8 @@ struct BadInput {
                                        // number of the config's first line holding TEXT
   int exit_code = 2;
 };
+
+void PrintTo(const BadInput& row, std::ostream* os) { *os << row.name; }  // not the bytes of the row
 
 std::string scene_text(const BadInput& row) {
   std::string text = base_scene;
