@@ -28,6 +28,8 @@ foreach(layer engine measure output scene scenarios cli)
       set(slow "Settling.*:Energy.*")
     elseif(layer STREQUAL "scenarios")
       set(slow "NormalLoad*:ReducedShearBoxConverged.*")
+    elseif(layer STREQUAL "cli")
+      set(slow "ShearBoxCheckpoint.*")
     endif()
     if(slow)
       gtest_discover_tests(test_${layer} TEST_FILTER "-${slow}" TEST_LIST ${layer}_fast_tests DISCOVERY_TIMEOUT 60
