@@ -9,7 +9,7 @@ StabilityReport check_time_step(const Scene& scene) {
   const StabilityReport rep = stability_limits(scene.grains, scene.walls, scene.laws, scene.settings);
   if (!rep.stable) {
     Diagnostics d;
-    d.add({scene.source.string(), 0, "simulation.time_step",
+    d.add({scene.source.string(), scene.time_step_line, "simulation.time_step",
            "is beyond the stability limit of the integrator: " + rep.explanation});
     throw ConfigError(d);
   }

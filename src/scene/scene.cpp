@@ -88,6 +88,7 @@ void read_simulation(ConfigTable& root, Scene& scene) {
   if (auto sim = root.table("simulation")) {
     scene.name = sim->text("name", scene.name);
     scene.settings.dt = sim->required_number("time_step", Range::positive());
+    scene.time_step_line = sim->line_of("time_step");
     scene.settings.gravity = sim->vec2("gravity", {0.0, -9.81});
     scene.seed = std::uint64_t(sim->integer("seed", 1, Range::non_negative()));
     scene.threads = int(sim->integer("threads", 0, Range::between(0, 1024)));

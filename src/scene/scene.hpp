@@ -47,6 +47,7 @@ struct RecordSettings {
 struct Scene {
   std::string name;                       // results go to results/<name>/ by default
   std::filesystem::path source;           // the file it came from
+  std::int64_t time_step_line = 0;        // line of simulation.time_step, for the stability message
   std::uint64_t seed = 1;
   int threads = 0;                        // 0: all cores
   std::vector<Material> materials;
