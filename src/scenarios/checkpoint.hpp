@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "engine/byte_stream.hpp"
 #include "output/checkpoint_file.hpp"
 #include "scenarios/scene_run.hpp"
@@ -48,6 +50,21 @@ std::uint64_t config_hash(const std::filesystem::path& dir);
 // Byte lengths of output files (relative to `dir`) now; on resume each is cut back to its length.
 void put_file_lengths(ByteWriter& out, const std::filesystem::path& dir, const std::vector<std::string>& files);
 void restore_file_lengths(ByteReader& in, const std::filesystem::path& dir);
+
+// Runs `read` over a checkpoint's state; anything it cannot read becomes a CheckpointError that
+// says the checkpoint does not fit DIR/config.toml.
+template <class Read>
+void read_checkpoint_state(const std::filesystem::path& dir, ByteReader& in, Read&& read) {
+  try {
+    read();
+    if (!in.done()) throw std::runtime_error("it holds more than this program reads");
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(fmt::format("{}: refused: it does not fit {}: {}", checkpoint_path(dir).string(),
+                                      (dir / "config.toml").string(), e.what()));
+  }
+}
 
 // `shearbox resume DIR`: continues the run whose checkpoint is DIR/checkpoint.bin (or
 // DIR/checkpoint.prev.bin with `previous`). Throws CheckpointError when it cannot be used.

@@ -36,19 +36,7 @@ class EnergyBudget {
   nlohmann::json summary(const World& world) const;
 
   // Checkpoints (scenarios/checkpoint.hpp): everything the budget has accumulated.
-  struct State {
-    EnergyState start, stage_start;
-    std::string stage_name;
-    nlohmann::json stages;
-  };
-  State state() const { return {start_, stage_start_, stage_name_, stages_}; }
-  void restore(State s) {
-    start_ = s.start;
-    stage_start_ = s.stage_start;
-    stage_name_ = std::move(s.stage_name);
-    stages_ = std::move(s.stages);
-  }
-  // The same in a checkpoint's bytes (the layout run_scene writes too).
+  // For checkpoints: the budget's state in a checkpoint's bytes.
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
 

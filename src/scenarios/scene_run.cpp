@@ -40,7 +40,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
   std::uint64_t first_stage = 0, first_k = 0, step = 0, next_checkpoint = scene.record.checkpoint_every;
   const std::vector<std::string> outputs{"walls.csv", "energy.csv", "trajectories.csv"};
   if (resume) {
-    try {
+    read_checkpoint_state(options.out, *resume, [&] {
       load_world_state(*resume, world);
       first_stage = resume->get<std::uint64_t>();
       first_k = resume->get<std::uint64_t>();
@@ -48,26 +48,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
       next_checkpoint = resume->get<std::uint64_t>();
       in_interval = resume->get<std::uint64_t>();
       for (Vec2& f : force_sum) f.x = resume->get<double>(), f.y = resume->get<double>();
-      EnergyBudget::State b;
-      for (EnergyState* e : {&b.start, &b.stage_start}) {
-        e->kinetic = resume->get<double>();
-        e->gravitational = resume->get<double>();
-        e->elastic = resume->get<double>();
-        EnergyLedger& l = e->ledger;
-        for (double* d : {&l.wall_work, &l.dissipated_normal, &l.dissipated_tangential, &l.dissipated_slip, &l.lost_at_opening})
-          *d = resume->get<double>();
-      }
-      b.stage_name = resume->get_string();
-      b.stages = nlohmann::json::parse(resume->get_string());
-      budget.restore(std::move(b));
+      budget.load(*resume);
       restore_file_lengths(*resume, options.out);
-      if (!resume->done()) throw std::runtime_error("it holds more than this program reads");
-    } catch (const CheckpointError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw CheckpointError(fmt::format("{}: refused: it does not fit {}: {}", checkpoint_path(options.out).string(),
-                                        (options.out / "config.toml").string(), e.what()));
-    }
+    });
   }
   const CsvMode mode = resume ? CsvMode::append : CsvMode::create;
 
@@ -119,14 +102,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
     save_world_state(out, world);
     for (std::uint64_t v : {stage_index, k, step, next_checkpoint, in_interval}) out.put(v);
     for (const Vec2& f : force_sum) out.put(f.x), out.put(f.y);
-    const EnergyBudget::State b = budget.state();
-    for (const EnergyState* e : {&b.start, &b.stage_start}) {
-      for (double d : {e->kinetic, e->gravitational, e->elastic, e->ledger.wall_work, e->ledger.dissipated_normal,
-                       e->ledger.dissipated_tangential, e->ledger.dissipated_slip, e->ledger.lost_at_opening})
-        out.put(d);
-    }
-    out.put(b.stage_name);
-    out.put(b.stages.dump());
+    budget.save(out);
     put_file_lengths(out, options.out, outputs);
     write_checkpoint(options.out, out.data());
   };

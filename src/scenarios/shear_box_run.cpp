@@ -144,7 +144,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   const std::vector<std::string> outputs{"timeseries.csv", "snapshots/index.csv"};
   SnapshotLog::Saved saved_snapshots;
   if (resume) {
-    try {
+    read_checkpoint_state(options.out, *resume, [&] {
       const World like = world;  // what the failure tracker's states are loaded into
       load_world_state(*resume, world);
       first_stage = resume->get<std::uint64_t>();
@@ -167,13 +167,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       }
       saved_snapshots = SnapshotLog::read(*resume);
       restore_file_lengths(*resume, options.out);
-      if (!resume->done()) throw std::runtime_error("it holds more than this program reads");
-    } catch (const CheckpointError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw CheckpointError(fmt::format("{}: refused: it does not fit {}: {}", checkpoint_path(options.out).string(),
-                                        (options.out / "config.toml").string(), e.what()));
-    }
+    });
   }
   const CsvMode mode = resume ? CsvMode::append : CsvMode::create;
   CsvWriter series(options.out / "timeseries.csv", probes.columns(), mode);
