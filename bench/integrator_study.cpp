@@ -56,8 +56,8 @@ void study(const char* label, Scheme scheme, double dt, int max_sweeps, double d
   double y_cm = 0.0;
   for (const Position& p : g.pos) y_cm += p.y / n;
   std::size_t contacts = 0;
-  for (std::size_t k = 0; k < w.pairs().size(); ++k) contacts += w.pairs().row[k].active;
-  for (std::size_t k = 0; k < w.wall_contacts().size(); ++k) contacts += w.wall_contacts().row[k].active;
+  for (std::size_t k = 0; k < w.pairs().size(); ++k) contacts += w.pairs().active[k];
+  for (std::size_t k = 0; k < w.wall_contacts().size(); ++k) contacts += w.wall_contacts().active[k];
   const double phi = n * std::numbers::pi * kR * kR / (kWidth * 2.0 * y_cm);
   const double ke = w.kinetic_energy() / (n * m * 9.81 * 2.0 * kR);
   std::printf("%-34s dt=%-7.2g %-6s phi=%-7.4f z=%-6.3f KE/Nmgd=%-9.2e sweeps/step=%-6.2f us/step=%.1f\n", label, dt,

@@ -40,6 +40,7 @@ class ContactLawTable {
   const ContactLaw& get(std::size_t a, std::size_t b) const { return laws_[a * n_ + b]; }
   std::size_t index(std::size_t a, std::size_t b) const { return a * n_ + b; }
   const ContactLaw& at(std::size_t index) const { return laws_[index]; }
+  const ContactLaw* data() const { return laws_.data(); }
 
  private:
   std::size_t n_;

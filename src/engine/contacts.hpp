@@ -1,59 +1,80 @@
 #pragma once
 // Candidate contacts (the Verlet list) with their history. A candidate is a pair of grains, or a
 // grain and a wall, closer than the sum of radii plus the skin when the list was built; it is a
-// contact while the shapes overlap. Arrays are indexed by candidate; the list is sorted by
-// (first, second) so that history can be carried over by a merge when the list is rebuilt.
+// contact while the shapes overlap.
+//
+// Arrays are indexed by candidate (structure of arrays: the solver streams through the few
+// fields a pass needs, and a colour's pairs can be loaded eight at a time). Grain pairs are
+// stored colour by colour (see Colouring), so that a Gauss-Seidel sweep reads them in storage
+// order; wall contacts are stored grain by grain and visited through Colouring::wall_order.
 #include <cstdint>
 #include <vector>
 
 namespace shearbox {
 
-// Per-step solver data of one candidate, packed because the Gauss-Seidel sweep reads it whole.
-struct ContactRow {
-  double nx = 0.0, ny = 0.0;      // unit normal from the first body (grain i) to the second
-  double arm_i = 0.0;             // distance from i's centre to the contact point, m
-  double arm_j = 0.0;             // same for grain j (0 for a wall)
-  double delta = 0.0;             // overlap, m (> 0 while in contact)
-  double spring_n = 0.0;          // kn*delta, N/m: repulsive normal spring force
-  double spring_t = 0.0;          // -ks*xi, N/m: tangential spring force on i along t
-  double dash_n = 0.0;            // normal dashpot force, N/m (repulsive positive)
-  double dash_t = 0.0;            // tangential dashpot force on i along t, N/m
-  double gain_n = 0.0;            // 1/(1 + dt*eta_n*W_n): the pair's implicit normal response
-  double gain_t = 0.0;            // 1/(1 + dt*eta_s*W_t)
-  double w_n = 0.0;               // inverse effective mass along n, 1/kg
-  double w_t = 0.0;               // inverse effective mass along t, spins included, 1/kg
-  std::uint32_t law = 0;          // index into the contact-law table
-  std::uint8_t active = 0;        // overlapping this step
-  std::uint8_t sliding = 0;       // the slider holds |Ft| = mu*Fn this step
-};
-
 struct ContactSet {
   std::vector<std::uint32_t> first;   // grain index i
   std::vector<std::uint32_t> second;  // grain index j (> i), or wall index for wall contacts
-  std::vector<double> xi;             // tangential stretch kept over the contact's life, m
-  std::vector<ContactRow> row;
+  // Kept over the contact's life:
+  std::vector<double> xi;             // tangential stretch, m
+  std::vector<double> dash_n;         // normal dashpot force of the last step, N/m (repulsive positive)
+  std::vector<double> dash_t;         // tangential dashpot force on i along t of the last step, N/m
+  // This step's geometry and springs (meaningful where active):
+  std::vector<double> nx, ny;         // unit normal from the first body (grain i) to the second
+  std::vector<double> arm_i;          // distance from i's centre to the contact point, m
+  std::vector<double> arm_j;          // same for grain j (0 for a wall)
+  std::vector<double> delta;          // overlap, m (> 0 while in contact)
+  std::vector<double> spring_n;       // kn*delta, N/m: repulsive normal spring force
+  std::vector<double> spring_t;       // -ks*xi, N/m: tangential spring force on i along t
+  std::vector<double> gain_n;         // 1/(1 + dt*eta_n*W_n): the pair's implicit normal response
+  std::vector<double> gain_t;         // 1/(1 + dt*eta_s*W_t)
+  std::vector<double> w_n;            // inverse effective mass along n, 1/kg
+  std::vector<double> w_t;            // inverse effective mass along t, spins included, 1/kg
+  std::vector<std::uint32_t> law;     // index into the contact-law table
+  std::vector<std::uint8_t> active;   // overlapping this step
+  std::vector<std::uint8_t> sliding;  // the slider holds |Ft| = mu*Fn this step
   // Recorded forces of the last step (full vectors are fn*n + ft*t on grain i):
   std::vector<double> fn;             // total normal force, N/m, >= 0 (never attractive)
   std::vector<double> ft;             // total tangential force on i along t, N/m
 
   std::size_t size() const { return first.size(); }
-  void resize(std::size_t n) {
-    first.resize(n);
-    second.resize(n);
-    xi.resize(n);
-    row.resize(n);
-    fn.resize(n);
-    ft.resize(n);
+
+  // Calls f on every array, so that resizing, reordering and checkpoints cannot miss one.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(first), f(second);
+    for_each_state_array(f);
   }
+  template <class F>
+  void for_each_array(F&& f) const {
+    const_cast<ContactSet*>(this)->for_each_array([&](const auto& v) { f(v); });
+  }
+  // Every array but the candidate's identity (first, second).
+  template <class F>
+  void for_each_state_array(F&& f) {
+    f(xi), f(dash_n), f(dash_t), f(nx), f(ny), f(arm_i), f(arm_j), f(delta), f(spring_n), f(spring_t);
+    f(gain_n), f(gain_t), f(w_n), f(w_t), f(law), f(active), f(sliding), f(fn), f(ft);
+  }
+
+  // Every array sized n, all values zero (no contact, no history).
+  void reset(std::size_t n) {
+    for_each_array([n](auto& v) { v.assign(n, {}); });
+  }
+  // Forgets the contact's history and this step's data: it has opened.
+  void clear(std::size_t k) {
+    for_each_state_array([k](auto& v) { v[k] = {}; });
+  }
+  // Reorders every array (new index k takes old index order[k]).
+  void permute(const std::vector<std::uint32_t>& order);
 };
 
 // Contact order for the Gauss-Seidel sweeps: candidates grouped in colours such that no grain
-// appears twice in one colour. The order (colour by colour, index within a colour ascending)
-// depends only on the list, never on the number of threads, so results are bit-identical.
+// appears twice in one colour (pairs and wall contacts together). The order (colour by colour,
+// pairs then wall contacts, list order within a colour) depends only on the list, never on the
+// number of threads, so results are bit-identical.
 struct Colouring {
-  std::vector<std::uint32_t> pair_offsets;  // colour c holds pair_order[pair_offsets[c]..[c+1])
-  std::vector<std::uint32_t> pair_order;
-  std::vector<std::uint32_t> wall_offsets;
+  std::vector<std::uint32_t> pair_offsets;  // colour c holds pairs [pair_offsets[c], pair_offsets[c+1])
+  std::vector<std::uint32_t> wall_offsets;  // and wall_order[wall_offsets[c]..[c+1])
   std::vector<std::uint32_t> wall_order;
   std::size_t colours() const { return pair_offsets.empty() ? 0 : pair_offsets.size() - 1; }
 };

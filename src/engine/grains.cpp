@@ -1,25 +1,19 @@
 #include "engine/grains.hpp"
 
+#include "engine/permute.hpp"
+
 namespace shearbox {
-namespace {
-template <class T>
-void reorder(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-  v.swap(out);
-}
-}  // namespace
 
 void Grains::permute(const std::vector<std::uint32_t>& order) {
-  reorder(pos, order);
-  reorder(vel, order);
-  reorder(angle, order);
-  reorder(radius, order);
-  reorder(inv_mass, order);
-  reorder(inv_inertia, order);
-  reorder(material, order);
-  reorder(id, order);
-  reorder(tag, order);
+  permute_by(pos, order);
+  permute_by(vel, order);
+  permute_by(angle, order);
+  permute_by(radius, order);
+  permute_by(inv_mass, order);
+  permute_by(inv_inertia, order);
+  permute_by(material, order);
+  permute_by(id, order);
+  permute_by(tag, order);
 }
 
 }  // namespace shearbox

@@ -59,10 +59,9 @@ std::optional<GuardViolation> check_guards(const World& world, const GuardSettin
   double worst = 0.0;
   const ContactSet& pairs = world.pairs();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const ContactRow& row = pairs.row[k];
-    if (!row.active) continue;
+    if (!pairs.active[k]) continue;
     const std::uint32_t i = pairs.first[k], j = pairs.second[k];
-    const double fraction = row.delta / std::min(g.radius[i], g.radius[j]);
+    const double fraction = pairs.delta[k] / std::min(g.radius[i], g.radius[j]);
     if (fraction > s.max_overlap_fraction) {
       v.grain_ids.push_back(g.id[i]);
       v.grain_ids.push_back(g.id[j]);
@@ -71,10 +70,9 @@ std::optional<GuardViolation> check_guards(const World& world, const GuardSettin
   }
   const ContactSet& walls = world.wall_contacts();
   for (std::size_t k = 0; k < walls.size(); ++k) {
-    const ContactRow& row = walls.row[k];
-    if (!row.active) continue;
+    if (!walls.active[k]) continue;
     const std::uint32_t i = walls.first[k];
-    const double fraction = row.delta / g.radius[i];
+    const double fraction = walls.delta[k] / g.radius[i];
     if (fraction > s.max_overlap_fraction) {
       v.grain_ids.push_back(g.id[i]);
       worst = std::max(worst, fraction);

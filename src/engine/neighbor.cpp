@@ -73,17 +73,17 @@ std::vector<History> collect_history(const ContactSet& set, const std::vector<st
   std::vector<History> h;
   h.reserve(set.size());
   for (std::size_t k = 0; k < set.size(); ++k) {
-    const ContactRow& r = set.row[k];
-    if (!r.active && set.xi[k] == 0.0) continue;
+    if (!set.active[k] && set.xi[k] == 0.0) continue;
     std::uint32_t a = set.first[k], b = set.second[k];
     if (new_index) {
       a = (*new_index)[a];
       if (second_is_grain) b = (*new_index)[b];
     }
     if (second_is_grain && a > b) std::swap(a, b);
-    h.push_back({(std::uint64_t(a) << 32) | b, set.xi[k], r.dash_n, r.dash_t});
+    h.push_back({(std::uint64_t(a) << 32) | b, set.xi[k], set.dash_n[k], set.dash_t[k]});
   }
-  if (new_index) std::sort(h.begin(), h.end(), [](const History& p, const History& q) { return p.key < q.key; });
+  // Pairs are stored in colour order, and a reordering of the grains changes every key.
+  std::sort(h.begin(), h.end(), [](const History& p, const History& q) { return p.key < q.key; });
   return h;
 }
 
@@ -94,9 +94,8 @@ void apply_history(ContactSet& set, const std::vector<History>& h) {
     while (m < h.size() && h[m].key < key) ++m;
     if (m < h.size() && h[m].key == key) {
       set.xi[k] = h[m].xi;
-      set.row[k].dash_n = h[m].dash_n;
-      set.row[k].dash_t = h[m].dash_t;
-      set.row[k].active = 1;  // it was a contact; the next geometry pass decides anew
+      set.dash_n[k] = h[m].dash_n;
+      set.dash_t[k] = h[m].dash_t;
     }
   }
 }
@@ -109,11 +108,7 @@ void build_set(ContactSet& set, std::size_t n, std::vector<std::uint32_t>& offse
   offset.assign(n + 1, 0);
   parallel_for(n, [&](std::size_t i) { offset[i + 1] = count(i); });
   std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  set.resize(offset.back());
-  std::fill(set.xi.begin(), set.xi.end(), 0.0);
-  std::fill(set.row.begin(), set.row.end(), ContactRow{});
-  std::fill(set.fn.begin(), set.fn.end(), 0.0);
-  std::fill(set.ft.begin(), set.ft.end(), 0.0);
+  set.reset(offset.back());
   parallel_for(n, [&](std::size_t i) {
     std::uint32_t* out = set.second.data() + offset[i];
     fill(i, out);
@@ -216,7 +211,7 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   return reordered;
 }
 
-void colour_contacts(std::size_t grain_count, const ContactSet& pairs, const ContactSet& wall_contacts,
+void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
                      Colouring& colouring) {
   std::vector<std::uint64_t> used(grain_count, 0);
   std::vector<std::uint8_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
@@ -250,7 +245,9 @@ void colour_contacts(std::size_t grain_count, const ContactSet& pairs, const Con
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t k = 0; k < colour.size(); ++k) order[fill[colour[k]]++] = static_cast<std::uint32_t>(k);
   };
-  bucket(pair_colour, colouring.pair_offsets, colouring.pair_order);
+  std::vector<std::uint32_t> pair_order;
+  bucket(pair_colour, colouring.pair_offsets, pair_order);
+  pairs.permute(pair_order);  // stored colour by colour, list order within a colour
   bucket(wall_colour, colouring.wall_offsets, colouring.wall_order);
 }
 

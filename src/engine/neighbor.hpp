@@ -52,8 +52,9 @@ class NeighborList {
   std::uint64_t rebuilds_ = 0;
 };
 
-// Greedy colouring of the candidates (pairs first, then wall contacts) in list order.
-void colour_contacts(std::size_t grain_count, const ContactSet& pairs,
+// Greedy colouring of the candidates (pairs first, then wall contacts) in list order; the pairs
+// are then stored colour by colour.
+void colour_contacts(std::size_t grain_count, ContactSet& pairs,
                      const ContactSet& wall_contacts, Colouring& colouring);
 
 }  // namespace shearbox

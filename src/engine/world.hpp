@@ -32,6 +32,8 @@ struct IntegratorSettings {
   int max_sweeps = 50;       // Gauss-Seidel sweeps per step at most
   double tolerance = 1e-6;   // m/s: stop when no sweep changes a contact's velocity by more
   bool warm_start = true;    // start each step from the last step's dashpot forces
+  bool vector_kernel = true; // sweep eight pairs at a time where the processor has AVX-512
+                             // (the same bits as the scalar loop; off only to compare the two)
 };
 
 struct WorldSettings {
@@ -63,6 +65,8 @@ class World {
   std::uint64_t step_count() const { return step_count_; }
   double dt() const { return settings_.dt; }
   const WorldSettings& settings() const { return settings_; }
+  // Between steps only; the scheme's choices take effect from the next step.
+  void set_integrator(const IntegratorSettings& s) { settings_.integrator = s; }
 
   Grains& grains() { return grains_; }
   const Grains& grains() const { return grains_; }
@@ -96,38 +100,17 @@ class World {
  private:
   friend struct WorldStateAccess;  // checkpoints: engine/world_state.hpp
 
-  template <class Visit>
-  double for_each_contact_in_order(Visit&& visit);
-  void contact_geometry();
+  void start_step();
+  void wall_geometry();
   double drop_duplicate_wall_ends();
-  void apply_springs_and_gravity();
+  void apply_springs();
   void solve_dashpots_implicit();
   void apply_dashpots_explicit();
   void finish_contacts();
   void drift();
-
-  // Solver rows of this step: the active contacts, copied in the fixed colour order (colour 0's
-  // pairs, colour 0's wall contacts, colour 1's pairs, ...) so that the spring pass and the
-  // sweeps stream through one array. A colour touches no grain twice, pairs and wall contacts
-  // included, so a colour may be split among threads without changing a bit.
-  struct SolveRow {
-    double nx, ny, arm_i, arm_j;      // as in ContactRow
-    double spring_n, spring_t;        // N/m
-    double dash_n, dash_t;            // N/m, accumulated over the sweeps
-    double gain_n, gain_t, w_n, w_t;  // as in ContactRow
-    double eta_n, eta_s, mu;          // the contact's law
-    std::uint32_t i, j;               // grain i; grain j, or the wall's index
-    std::uint32_t k;                  // index in pairs_ or wall_contacts_
-    std::uint8_t wall;                // j is a wall
-    std::uint8_t sliding;
-  };
-  void gather_rows();
-  void scatter_rows();
-  template <class Visit>
-  double visit_rows(Visit&& visit);
-  std::vector<SolveRow> rows_;
-  std::vector<std::uint32_t> row_offsets_;  // colour c holds rows_[row_offsets_[c]..[c+1])
-  std::vector<Velocity> wall_vel_;          // wall velocities as bodies of zero inverse mass
+  template <class PairRun, class WallVisit>
+  double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit);
+  bool threaded() const;
 
   Grains grains_;
   Walls walls_;
@@ -138,6 +121,7 @@ class World {
   ContactSet wall_contacts_;
   Colouring colouring_;
   std::vector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
+  std::vector<Velocity> wall_vel_;         // wall velocities as bodies of zero inverse mass
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   EnergyLedger ledger_;
   SolverStats stats_;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace shearbox {
 
@@ -21,46 +22,14 @@ Vec2 get_vec2(ByteReader& in) {
   return {x, in.get<double>()};
 }
 
-void put(ByteWriter& out, const ContactRow& r) {
-  for (double d : {r.nx, r.ny, r.arm_i, r.arm_j, r.delta, r.spring_n, r.spring_t, r.dash_n, r.dash_t, r.gain_n, r.gain_t,
-                   r.w_n, r.w_t})
-    out.put(d);
-  out.put(r.law);
-  out.put(r.active);
-  out.put(r.sliding);
-}
-ContactRow get_row(ByteReader& in) {
-  ContactRow r;
-  for (double* d : {&r.nx, &r.ny, &r.arm_i, &r.arm_j, &r.delta, &r.spring_n, &r.spring_t, &r.dash_n, &r.dash_t, &r.gain_n,
-                    &r.gain_t, &r.w_n, &r.w_t})
-    *d = in.get<double>();
-  r.law = in.get<std::uint32_t>();
-  r.active = in.get<std::uint8_t>();
-  r.sliding = in.get<std::uint8_t>();
-  return r;
-}
-
 void put(ByteWriter& out, const ContactSet& s) {
-  out.put_vector(s.first);
-  out.put_vector(s.second);
-  out.put_vector(s.xi);
-  out.put(std::uint64_t(s.row.size()));
-  for (const ContactRow& r : s.row) put(out, r);
-  out.put_vector(s.fn);
-  out.put_vector(s.ft);
+  s.for_each_array([&](const auto& v) { out.put_vector(v); });
 }
 void get(ByteReader& in, ContactSet& s) {
-  s.first = in.get_vector<std::uint32_t>();
-  s.second = in.get_vector<std::uint32_t>();
-  s.xi = in.get_vector<double>();
-  const auto n = std::size_t(in.get<std::uint64_t>());
-  if (n != s.first.size()) throw std::runtime_error("checkpoint: contact set arrays differ in length");
-  s.row.resize(n);
-  for (ContactRow& r : s.row) r = get_row(in);
-  s.fn = in.get_vector<double>();
-  s.ft = in.get_vector<double>();
-  if (s.second.size() != n || s.xi.size() != n || s.fn.size() != n || s.ft.size() != n)
-    throw std::runtime_error("checkpoint: contact set arrays differ in length");
+  s.for_each_array([&](auto& v) { v = in.get_vector<typename std::decay_t<decltype(v)>::value_type>(); });
+  s.for_each_array([&](const auto& v) {
+    if (v.size() != s.size()) throw std::runtime_error("checkpoint: contact set arrays differ in length");
+  });
 }
 
 void put(ByteWriter& out, const Grains& g) {
@@ -111,7 +80,6 @@ void WorldStateAccess::save(ByteWriter& out, const World& w) {
   put(out, w.pairs_);
   put(out, w.wall_contacts_);
   out.put_vector(w.colouring_.pair_offsets);
-  out.put_vector(w.colouring_.pair_order);
   out.put_vector(w.colouring_.wall_offsets);
   out.put_vector(w.colouring_.wall_order);
   const NeighborList::State ns = w.neighbors_.state();
@@ -156,7 +124,6 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   get(in, w.pairs_);
   get(in, w.wall_contacts_);
   w.colouring_.pair_offsets = in.get_vector<std::uint32_t>();
-  w.colouring_.pair_order = in.get_vector<std::uint32_t>();
   w.colouring_.wall_offsets = in.get_vector<std::uint32_t>();
   w.colouring_.wall_order = in.get_vector<std::uint32_t>();
   NeighborList::State ns;

@@ -12,13 +12,13 @@ std::vector<unsigned char> touching_grains(const World& world) {
   std::vector<unsigned char> touching(world.grains().size(), 0);
   const ContactSet& pairs = world.pairs();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (!pairs.row[k].active) continue;
+    if (!pairs.active[k]) continue;
     touching[pairs.first[k]] = 1;
     touching[pairs.second[k]] = 1;
   }
   const ContactSet& walls = world.wall_contacts();
   for (std::size_t k = 0; k < walls.size(); ++k)
-    if (walls.row[k].active) touching[walls.first[k]] = 1;
+    if (walls.active[k]) touching[walls.first[k]] = 1;
   return touching;
 }
 

@@ -25,21 +25,19 @@ void for_each_contact_of_window(const World& world, const Rect& window, Visit&& 
   const Grains& grains = world.grains();
   const ContactSet& pairs = world.pairs();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const ContactRow& r = pairs.row[k];
-    if (!r.active) continue;
+    if (!pairs.active[k]) continue;
     const std::size_t i = pairs.first[k], j = pairs.second[k];
     const bool in_i = centre_inside(grains, i, window), in_j = centre_inside(grains, j, window);
     if (!in_i && !in_j) continue;
-    const Vec2 f = world.pair_force(k), p = world.pair_point(k), n{r.nx, r.ny};
+    const Vec2 f = world.pair_force(k), p = world.pair_point(k), n{pairs.nx[k], pairs.ny[k]};
     if (in_i) visit(centre(grains, i), f, p, n);
     if (in_j) visit(centre(grains, j), Vec2{-f.x, -f.y}, p, n);
   }
   const ContactSet& walls = world.wall_contacts();
   for (std::size_t k = 0; k < walls.size(); ++k) {
-    const ContactRow& r = walls.row[k];
     const std::size_t i = walls.first[k];
-    if (!r.active || !centre_inside(grains, i, window)) continue;
-    visit(centre(grains, i), world.wall_contact_force(k), world.wall_contact_point(k), Vec2{r.nx, r.ny});
+    if (!walls.active[k] || !centre_inside(grains, i, window)) continue;
+    visit(centre(grains, i), world.wall_contact_force(k), world.wall_contact_point(k), Vec2{walls.nx[k], walls.ny[k]});
   }
 }
 

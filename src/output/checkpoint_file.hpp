@@ -11,7 +11,7 @@
 
 namespace shearbox {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: contact sets as structure of arrays, pairs in colour order
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, of another version or
 // of another run. The program turns it into exit code 2 (nothing was run).

@@ -109,19 +109,17 @@ void write_contacts_csv(const World& world, const std::filesystem::path& path) {
                      "fx_N_per_m", "fy_N_per_m"});
   const ContactSet& pairs = world.pairs();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const ContactRow& r = pairs.row[k];
-    if (!r.active) continue;
+    if (!pairs.active[k]) continue;
     const Vec2 p = world.pair_point(k), f = world.pair_force(k);
     csv.row({std::string("grain"), std::int64_t{g.id[pairs.first[k]]}, std::int64_t{g.id[pairs.second[k]]},
-             p.x, p.y, r.nx, r.ny, pairs.fn[k], pairs.ft[k], f.x, f.y});
+             p.x, p.y, pairs.nx[k], pairs.ny[k], pairs.fn[k], pairs.ft[k], f.x, f.y});
   }
   const ContactSet& walls = world.wall_contacts();
   for (std::size_t k = 0; k < walls.size(); ++k) {
-    const ContactRow& r = walls.row[k];
-    if (!r.active) continue;
+    if (!walls.active[k]) continue;
     const Vec2 p = world.wall_contact_point(k), f = world.wall_contact_force(k);
     csv.row({std::string("wall"), std::int64_t{g.id[walls.first[k]]}, std::int64_t{walls.second[k]},
-             p.x, p.y, r.nx, r.ny, walls.fn[k], walls.ft[k], f.x, f.y});
+             p.x, p.y, walls.nx[k], walls.ny[k], walls.fn[k], walls.ft[k], f.x, f.y});
   }
   write_file_atomically(path, csv.text());
 }
@@ -175,7 +173,7 @@ void write_contacts_vtp(const World& world, const std::filesystem::path& path) {
   std::vector<std::int64_t> connectivity, offsets;
   std::vector<double> points, fn, ft, force, magnitude;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (!pairs.row[k].active) continue;
+    if (!pairs.active[k]) continue;
     const Position& a = g.pos[pairs.first[k]];
     const Position& b = g.pos[pairs.second[k]];
     const Vec2 f = world.pair_force(k);

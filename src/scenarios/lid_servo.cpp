@@ -38,7 +38,7 @@ void LidServo::drive(World& world, bool hold_stress) {
   // keeps the approach gentle.
   std::size_t contacts = 0;
   const ContactSet& wc = world.wall_contacts();
-  for (std::size_t k = 0; k < wc.size(); ++k) contacts += wc.row[k].active && wc.second[k] == lid_;
+  for (std::size_t k = 0; k < wc.size(); ++k) contacts += wc.active[k] && wc.second[k] == lid_;
   force_ = force_ < 0.0 ? lid.force.y : force_ + 0.1 * (lid.force.y - force_);
   const double target = spec_.lid.normal_stress * spec_.width;  // N/m
   const double error = force_ - target;                          // > 0: pressed too hard, go up

@@ -134,7 +134,7 @@ void ShearBoxProbes::after_step(const World& world) {
   const ContactSet& pairs = world.pairs();
   const double plane = spec_.shear_plane;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (!pairs.row[k].active) continue;
+    if (!pairs.active[k]) continue;
     const double f = std::hypot(pairs.fn[k], pairs.ft[k]);
     (world.pair_point(k).y > plane ? in.sum_upper : in.sum_lower) += f;
     // The upper bed's momentum balance: membership as the step began (the forces' step).
@@ -147,7 +147,7 @@ void ShearBoxProbes::after_step(const World& world) {
   }
   const ContactSet& wc = world.wall_contacts();
   for (std::size_t k = 0; k < wc.size(); ++k) {
-    if (!wc.row[k].active || !upper_[g.id[wc.first[k]]]) continue;
+    if (!wc.active[k] || !upper_[g.id[wc.first[k]]]) continue;
     const double fx = world.wall_contact_force(k).x;
     const std::size_t w = wc.second[k];
     if (w == walls_.upper_left) in.left += fx;
@@ -225,10 +225,10 @@ std::vector<CsvValue> ShearBoxProbes::row(const World& world, const std::string&
   const ContactSet& pairs = world.pairs();
   std::int64_t contacts_upper = 0, contacts_lower = 0;
   for (std::size_t k = 0; k < pairs.size(); ++k)
-    if (pairs.row[k].active) ++(world.pair_point(k).y > spec_.shear_plane ? contacts_upper : contacts_lower);
+    if (pairs.active[k]) ++(world.pair_point(k).y > spec_.shear_plane ? contacts_upper : contacts_lower);
   std::vector<std::int64_t> wall_contacts(world.walls().size(), 0);
   for (std::size_t k = 0; k < world.wall_contacts().size(); ++k)
-    if (world.wall_contacts().row[k].active) ++wall_contacts[world.wall_contacts().second[k]];
+    if (world.wall_contacts().active[k]) ++wall_contacts[world.wall_contacts().second[k]];
 
   const double d = spec_.diameter();
   const Wall& lower_left = world.walls()[walls_.lower_left];

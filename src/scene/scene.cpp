@@ -101,6 +101,7 @@ void read_simulation(ConfigTable& root, Scene& scene) {
     s.max_sweeps = int(integ->integer("max_sweeps", s.max_sweeps, Range::between(1, 100000)));
     s.tolerance = integ->number("tolerance", s.tolerance, Range::positive());
     s.warm_start = integ->boolean("warm_start", s.warm_start);
+    s.vector_kernel = integ->boolean("vector_kernel", s.vector_kernel);
     integ->finish();
   }
   if (auto nb = root.table("neighbor")) {

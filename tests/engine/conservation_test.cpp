@@ -63,7 +63,7 @@ TEST(Momentum, CollidingClusterKeepsLinearAndAngularMomentumToRoundOff) {
   for (int s = 0; s < 2000; ++s) {
     world.step();
     std::size_t now = 0;
-    for (std::size_t k = 0; k < world.pairs().size(); ++k) now += world.pairs().row[k].active;
+    for (std::size_t k = 0; k < world.pairs().size(); ++k) now += world.pairs().active[k];
     contacts = std::max(contacts, now);
   }
   const Momentum after = momentum(world.grains());

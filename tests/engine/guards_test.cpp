@@ -60,7 +60,7 @@ TEST(Guards, DeepOverlapNamesBothGrains) {
   for (int k = 0; k < 200 && !v; ++k) {
     world.step();
     for (std::size_t c = 0; c < world.pairs().size(); ++c)
-      if (world.pairs().row[c].active) deepest = std::max(deepest, world.pairs().row[c].delta / kRadius);
+      if (world.pairs().active[c]) deepest = std::max(deepest, world.pairs().delta[c] / kRadius);
     v = check_guards(world, box());
   }
   ASSERT_TRUE(v.has_value()) << "deepest overlap " << deepest;

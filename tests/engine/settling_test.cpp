@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include "paper_constants.hpp"
+#include "engine/pair_sweep.hpp"
 #include "scene/generators.hpp"
 
 namespace shearbox::test {
@@ -48,8 +49,8 @@ double packing_fraction(const World& w, double width) {
 
 double mean_contacts(const World& w) {
   std::size_t c = 0;
-  for (std::size_t k = 0; k < w.pairs().size(); ++k) c += w.pairs().row[k].active;
-  for (std::size_t k = 0; k < w.wall_contacts().size(); ++k) c += w.wall_contacts().row[k].active;
+  for (std::size_t k = 0; k < w.pairs().size(); ++k) c += w.pairs().active[k];
+  for (std::size_t k = 0; k < w.wall_contacts().size(); ++k) c += w.wall_contacts().active[k];
   return 2.0 * double(c) / double(w.grains().size());
 }
 
@@ -114,6 +115,48 @@ TEST(Determinism, SameRunGivesBitIdenticalResultsOnOneAndTwoThreads) {
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(0, std::memcmp(one.data(), again.data(), one.size() * sizeof(Position)));
   EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Position)));
+}
+
+// Two grain materials (so that neighbouring contacts follow different laws) and a spread of
+// radii, settling at the paper's step with the default tolerance: every branch of the sweep
+// (no tension, sliding, both laws) is taken.
+World mixed_bed() {
+  Walls walls = box(0.04, 0.06);
+  Grains g;
+  Random rng(7);
+  add_random_grains(g, walls, {0, 0, 0.04, 0.06}, 1500, {kRadius, 0.2}, kDensity, 0, rng);
+  for (std::size_t i = 1; i < g.size(); i += 2) g.material[i] = 2;
+  ContactLawTable laws(3);
+  laws.set(0, 0, grain_grain());
+  laws.set(0, 1, grain_wall());
+  laws.set(2, 2, {15000.0, 4000.0, 6.0, 3.0, 0.4});
+  laws.set(0, 2, {18000.0, 4500.0, 6.5, 3.2, 0.7});
+  laws.set(2, 1, grain_wall());
+  laws.set(1, 1, ContactLaw{});
+  WorldSettings s = settings(1e-4, {0.0, -9.81});
+  s.integrator = IntegratorSettings{};
+  return World(std::move(g), std::move(walls), laws, s);
+}
+
+TEST(Determinism, VectorSweepKernelGivesTheScalarLoopsBits) {
+  if (!avx512_available()) GTEST_SKIP() << "this processor has no AVX-512: only the scalar loop runs here";
+  World vector = mixed_bed(), scalar = mixed_bed();
+  IntegratorSettings off = scalar.settings().integrator;
+  off.vector_kernel = false;
+  scalar.set_integrator(off);
+  std::size_t sliding = 0;
+  for (int block = 0; block < 6; ++block) {
+    vector.run(100);
+    scalar.run(100);
+    for (std::uint8_t s : vector.pairs().sliding) sliding += s;
+  }
+  EXPECT_GT(sliding, 0u);  // the Coulomb branch was taken
+  EXPECT_GT(vector.solver_stats().sweeps, 2 * vector.solver_stats().steps);
+  const Grains &a = vector.grains(), &b = scalar.grains();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
+  EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
+  EXPECT_EQ(vector.solver_stats().sweeps, scalar.solver_stats().sweeps);
 }
 
 }  // namespace

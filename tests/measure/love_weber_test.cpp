@@ -149,7 +149,7 @@ TEST(LoveWeber, FrictionGoesToXyNotYx) {
   walls[0].velocity = {1.0, 0.0};
   World world = make_world(std::move(g), std::move(walls), {0.0, -kGravity});
   world.run(1);
-  ASSERT_TRUE(world.wall_contacts().row[0].sliding);
+  ASSERT_TRUE(world.wall_contacts().sliding[0]);
   const Tensor2 s = love_weber_stress(world, {-d, -d, d, d});
   ASSERT_GT(s.yy, 0.0);
   EXPECT_NEAR(s.xy / s.yy, kGrainWall.mu, 1e-9);

@@ -110,7 +110,7 @@ std::vector<std::string> data_array(const std::string& xml, const std::string& n
 }
 
 std::size_t active(const ContactSet& set) {
-  return static_cast<std::size_t>(std::count_if(set.row.begin(), set.row.end(), [](const ContactRow& r) { return r.active; }));
+  return static_cast<std::size_t>(std::count(set.active.begin(), set.active.end(), std::uint8_t{1}));
 }
 
 TEST(SnapshotPaths, FourDigitZeroPaddedNames) {
@@ -168,10 +168,10 @@ TEST(SnapshotWriter, ContactsCsvListsEveryActiveContact) {
   // Index the world's contacts by (kind, i id, j) to compare whatever the order.
   std::map<std::tuple<std::string, std::int64_t, std::int64_t>, std::pair<const ContactSet*, std::size_t>> expected;
   for (std::size_t k = 0; k < world.pairs().size(); ++k)
-    if (world.pairs().row[k].active)
+    if (world.pairs().active[k])
       expected[{"grain", g.id[world.pairs().first[k]], g.id[world.pairs().second[k]]}] = {&world.pairs(), k};
   for (std::size_t k = 0; k < world.wall_contacts().size(); ++k)
-    if (world.wall_contacts().row[k].active)
+    if (world.wall_contacts().active[k])
       expected[{"wall", g.id[world.wall_contacts().first[k]], world.wall_contacts().second[k]}] = {&world.wall_contacts(), k};
   ASSERT_EQ(expected.size(), n_pairs + n_walls);
 
@@ -189,8 +189,8 @@ TEST(SnapshotWriter, ContactsCsvListsEveryActiveContact) {
     const Vec2 f = is_pair ? world.pair_force(k) : world.wall_contact_force(k);
     expect_same(parse_double(c[3]), p.x, "x");
     expect_same(parse_double(c[4]), p.y, "y");
-    expect_same(parse_double(c[5]), set->row[k].nx, "nx");
-    expect_same(parse_double(c[6]), set->row[k].ny, "ny");
+    expect_same(parse_double(c[5]), set->nx[k], "nx");
+    expect_same(parse_double(c[6]), set->ny[k], "ny");
     expect_same(parse_double(c[7]), set->fn[k], "fn");
     expect_same(parse_double(c[8]), set->ft[k], "ft");
     expect_same(parse_double(c[9]), f.x, "fx");
