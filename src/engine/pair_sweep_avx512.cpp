@@ -5,6 +5,9 @@
 // avx512_available() decides at run time whether this kernel may be called.
 #include <immintrin.h>
 
+// GCC 12's own AVX-512 headers trip its -Wmaybe-uninitialized (their _mm512_undefined_* inputs).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include <cstring>
 
 #include "engine/contact_solve.hpp"
@@ -35,12 +38,62 @@ SHEARBOX_AVX512 inline __m512d gather(__mmask8 m, __m256i index, const double* b
   return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, index, base, 8);
 }
 
+// The velocities of eight grains as three vectors (vx, vy, w). A velocity is 3 doubles: vx and
+// vy are loaded as one pair and de-interleaved, w gathered (gathers are slow on some processors,
+// and so are scatters, which is why the stores below are plain ones).
+struct Velocities8 {
+  __m512d x, y, w;
+};
+
+SHEARBOX_AVX512 inline __m512d pack4(const double* a, const double* b, const double* c, const double* d) {
+  const __m256d ab = _mm256_insertf128_pd(_mm256_zextpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(b), 1);
+  const __m256d cd = _mm256_insertf128_pd(_mm256_zextpd128_pd256(_mm_loadu_pd(c)), _mm_loadu_pd(d), 1);
+  return _mm512_insertf64x4(_mm512_zextpd256_pd512(ab), cd, 1);
+}
+
+SHEARBOX_AVX512 inline Velocities8 load_velocities(const Velocity* vel, const std::uint32_t* g, __m256i index3) {
+  const __m512d lo = pack4(&vel[g[0]].vx, &vel[g[1]].vx, &vel[g[2]].vx, &vel[g[3]].vx);
+  const __m512d hi = pack4(&vel[g[4]].vx, &vel[g[5]].vx, &vel[g[6]].vx, &vel[g[7]].vx);
+  const __m512i even = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), odd = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
+  return {_mm512_permutex2var_pd(lo, even, hi), _mm512_permutex2var_pd(lo, odd, hi),
+          _mm512_i32gather_pd(index3, &vel->w, 8)};
+}
+
+SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t* g, __mmask8 m, const Velocities8& v) {
+  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+  const __m512d lo = _mm512_permutex2var_pd(v.x, first, v.y), hi = _mm512_permutex2var_pd(v.x, second, v.y);
+  alignas(64) double xy[16], w[8];
+  _mm512_store_pd(xy, lo);
+  _mm512_store_pd(xy + 8, hi);
+  _mm512_store_pd(w, v.w);
+  for (unsigned k = 0; k < 8; ++k) {
+    if (!(m >> k & 1u)) continue;
+    Velocity& out = vel[g[k]];
+    _mm_storeu_pd(&out.vx, _mm_load_pd(xy + 2 * k));
+    out.w = w[k];
+  }
+}
+
+// The laws' eta_n, eta_s and mu: broadcast when the eight pairs share a law (the usual case).
+struct Laws8 {
+  __m512d eta_n, eta_s, mu;
+};
+SHEARBOX_AVX512 inline Laws8 load_laws(const ContactLaw* laws, const std::uint32_t* law, __mmask8 m) {
+  const __m256i l = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(law));
+  const __m256i first = _mm256_set1_epi32(static_cast<int>(law[0]));
+  if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(l, first)) == -1) {
+    const ContactLaw& c = laws[law[0]];
+    return {_mm512_set1_pd(c.eta_n), _mm512_set1_pd(c.eta_s), _mm512_set1_pd(c.mu)};
+  }
+  const __m256i l5 = _mm256_add_epi32(_mm256_slli_epi32(l, 2), l);  // 5 doubles a law
+  const double* base = &laws->kn;
+  return {gather(m, l5, base + 2), gather(m, l5, base + 3), gather(m, l5, base + 4)};
+}
+
 }  // namespace
 
 SHEARBOX_AVX512 double sweep_pairs_avx512(const PairSweep& p, std::size_t begin, std::size_t end) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0);
-  double* const vel = &p.vel->vx;
-  const double* const law_base = &p.laws->kn;
   __m512d largest = zero;
   std::size_t n = begin;
   for (; n + 8 <= end; n += 8) {
@@ -53,15 +106,12 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairSweep& p, std::size_t begin,
     const __m256i gj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.j + n));
     const __m256i vi = _mm256_add_epi32(gi, _mm256_add_epi32(gi, gi));  // 3 doubles a velocity
     const __m256i vj = _mm256_add_epi32(gj, _mm256_add_epi32(gj, gj));
-    const __m256i li = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.law + n));
-    const __m256i lw = _mm256_add_epi32(_mm256_slli_epi32(li, 2), li);  // 5 doubles a law
-
-    __m512d ix = gather(m, vi, vel), iy = gather(m, vi, vel + 1), iw = gather(m, vi, vel + 2);
-    __m512d jx = gather(m, vj, vel), jy = gather(m, vj, vel + 1), jw = gather(m, vj, vel + 2);
+    Velocities8 vi8 = load_velocities(p.vel, p.i + n, vi), vj8 = load_velocities(p.vel, p.j + n, vj);
+    __m512d ix = vi8.x, iy = vi8.y, iw = vi8.w, jx = vj8.x, jy = vj8.y, jw = vj8.w;
     const __m512d im = gather(m, gi, p.inv_m), ii = gather(m, gi, p.inv_i);
     const __m512d jm = gather(m, gj, p.inv_m), ji = gather(m, gj, p.inv_i);
-    const __m512d eta_n = gather(m, lw, law_base + 2), eta_s = gather(m, lw, law_base + 3);
-    const __m512d mu = gather(m, lw, law_base + 4);
+    const Laws8 law = load_laws(p.laws, p.law + n, m);
+    const __m512d eta_n = law.eta_n, eta_s = law.eta_s, mu = law.mu;
 
     const __m512d nx = _mm512_loadu_pd(p.nx + n), ny = _mm512_loadu_pd(p.ny + n);
     const __m512d arm_i = _mm512_loadu_pd(p.arm_i + n), arm_j = _mm512_loadu_pd(p.arm_j + n);
@@ -101,20 +151,8 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairSweep& p, std::size_t begin,
     jx = _mm512_sub_pd(jx, _mm512_mul_pd(px, jm));
     jy = _mm512_sub_pd(jy, _mm512_mul_pd(py, jm));
     jw = _mm512_add_pd(jw, _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(dt, arm_j), d_t), ji));
-    alignas(64) double out[6][8];
-    _mm512_store_pd(out[0], ix);
-    _mm512_store_pd(out[1], iy);
-    _mm512_store_pd(out[2], iw);
-    _mm512_store_pd(out[3], jx);
-    _mm512_store_pd(out[4], jy);
-    _mm512_store_pd(out[5], jw);
-    for (unsigned k = 0; k < 8; ++k) {
-      if (!(m >> k & 1u)) continue;
-      Velocity& a = p.vel[p.i[n + k]];
-      Velocity& b = p.vel[p.j[n + k]];
-      a.vx = out[0][k], a.vy = out[1][k], a.w = out[2][k];
-      b.vx = out[3][k], b.vy = out[4][k], b.w = out[5][k];
-    }
+    store_velocities(p.vel, p.i + n, m, {ix, iy, iw});
+    store_velocities(p.vel, p.j + n, m, {jx, jy, jw});
     const __m512d change = _mm512_mul_pd(dt, std_max(_mm512_mul_pd(abs(d_n), w_n), _mm512_mul_pd(abs(d_t), w_t)));
     largest = _mm512_mask_mov_pd(largest, m, std_max(largest, change));
   }

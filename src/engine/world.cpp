@@ -66,14 +66,23 @@ bool World::threaded() const { return pairs_.size() >= kPairsParallel && omp_get
 // Visits every candidate in the fixed colour order: the pairs of colour 0 (in runs handed to
 // pair_run(begin, end)), the wall contacts of colour 0 (one by one to wall_visit(k)), the pairs
 // of colour 1, ... No grain appears twice within a colour, so a colour may be split among threads
-// without changing a single bit. Called by every thread of a team, or by one thread outside a
-// parallel region; returns the largest value this thread's visits returned.
+// without changing a single bit. With `team`, every thread of the current parallel region calls
+// this and shares each colour; without, one thread runs it alone and touches no OpenMP construct
+// (even a one-thread team's barrier costs a system call in libgomp, dozens of them a step).
+// Returns the largest value this thread's visits returned.
 template <class PairRun, class WallVisit>
-double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit) {
+double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
   const std::size_t colours = colouring_.colours();
   for (std::size_t c = 0; c < colours; ++c) {
     const std::size_t begin = colouring_.pair_offsets[c], end = colouring_.pair_offsets[c + 1];
+    const long wall_begin = long(colouring_.wall_offsets[c]), wall_end = long(colouring_.wall_offsets[c + 1]);
+    if (!team) {
+      largest = std::max(largest, pair_run(begin, end));
+      for (long m = wall_begin; m < wall_end; ++m)
+        largest = std::max(largest, wall_visit(colouring_.wall_order[std::size_t(m)]));
+      continue;
+    }
     const long runs = long((end - begin + kRun - 1) / kRun);
 #pragma omp for schedule(static) nowait
     for (long r = 0; r < runs; ++r) {
@@ -81,7 +90,6 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit) {
       largest = std::max(largest, pair_run(b, std::min(end, b + kRun)));
     }
     // The wall contacts of a colour touch none of its pairs' grains: no barrier between the two.
-    const long wall_begin = long(colouring_.wall_offsets[c]), wall_end = long(colouring_.wall_offsets[c + 1]);
 #pragma omp for schedule(static)
     for (long m = wall_begin; m < wall_end; ++m)
       largest = std::max(largest, wall_visit(colouring_.wall_order[std::size_t(m)]));
@@ -236,8 +244,12 @@ void World::apply_springs() {
                   w.spring_n[k] + w.dash_n[k], w.spring_t[k] + w.dash_t[k]);
     return 0.0;
   };
-#pragma omp parallel if (threaded())
-  in_colour_order(pair_run, wall_visit);
+  if (threaded()) {
+#pragma omp parallel
+    in_colour_order(pair_run, wall_visit, true);
+  } else {
+    in_colour_order(pair_run, wall_visit, false);
+  }
 }
 
 void World::solve_dashpots_implicit() {
@@ -259,23 +271,31 @@ void World::solve_dashpots_implicit() {
   };
   int sweep = 0;
   double residual = 0.0;
-  // Each thread's largest change of a sweep, double-buffered by the sweep's parity so that a
-  // thread may start the next sweep while another still reads this one's.
-  std::vector<double> largest(2 * std::size_t(omp_get_max_threads()), 0.0);
-#pragma omp parallel if (threaded())
-  {
-    const auto t = std::size_t(omp_get_thread_num()), team = std::size_t(omp_get_num_threads());
-    for (int n = 0; n < set.max_sweeps; ++n) {
-      double* slot = largest.data() + std::size_t(n & 1) * team;
-      slot[t] = in_colour_order(pair_run, wall_visit);
+  if (!threaded()) {
+    while (sweep < set.max_sweeps) {
+      residual = in_colour_order(pair_run, wall_visit, false);
+      ++sweep;
+      if (residual <= set.tolerance) break;
+    }
+  } else {
+    // Each thread's largest change of a sweep, double-buffered by the sweep's parity so that a
+    // thread may start the next sweep while another still reads this one's.
+    std::vector<double> largest(2 * std::size_t(omp_get_max_threads()), 0.0);
+#pragma omp parallel
+    {
+      const auto t = std::size_t(omp_get_thread_num()), team = std::size_t(omp_get_num_threads());
+      for (int n = 0; n < set.max_sweeps; ++n) {
+        double* slot = largest.data() + std::size_t(n & 1) * team;
+        slot[t] = in_colour_order(pair_run, wall_visit, true);
 #pragma omp barrier
-      double res = 0.0;
-      for (std::size_t k = 0; k < team; ++k) res = std::max(res, slot[k]);
-      if (t == 0) {
-        sweep = n + 1;
-        residual = res;
+        double res = 0.0;
+        for (std::size_t k = 0; k < team; ++k) res = std::max(res, slot[k]);
+        if (t == 0) {
+          sweep = n + 1;
+          residual = res;
+        }
+        if (res <= set.tolerance) break;  // every thread sees the same res and stops together
       }
-      if (res <= set.tolerance) break;  // every thread sees the same res and stops together
     }
   }
   stats_.sweeps += std::uint64_t(sweep);
@@ -310,8 +330,12 @@ void World::apply_dashpots_explicit() {
           vel_old_[i], wall_velocity);
     return 0.0;
   };
-#pragma omp parallel if (threaded())
-  in_colour_order(pair_run, wall_visit);
+  if (threaded()) {
+#pragma omp parallel
+    in_colour_order(pair_run, wall_visit, true);
+  } else {
+    in_colour_order(pair_run, wall_visit, false);
+  }
 }
 
 void World::finish_contacts() {

@@ -109,7 +109,7 @@ class World {
   void finish_contacts();
   void drift();
   template <class PairRun, class WallVisit>
-  double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit);
+  double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   bool threaded() const;
 
   Grains grains_;
