@@ -2,7 +2,7 @@
 // The arithmetic of one contact within a step (docs/integrator.md): its relative velocity, the
 // impulse it exchanges, and one Gauss-Seidel visit of its implicit dashpots. Shared by the
 // scalar loops and written again, operation for operation, in the vector kernel
-// (pair_sweep_avx512.cpp), so that both give the same bits.
+// (pair_kernels_avx512.cpp), so that both give the same bits.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -50,6 +50,12 @@ inline void apply_impulse(const ContactFrame& f, Body i, Body j, double dt, doub
 struct ContactSprings {
   double spring_n, spring_t, gain_n, gain_t, w_n, w_t;
 };
+
+// The springs of a contact at overlap delta and stretch xi, and its implicit response given the
+// inverse effective masses w_n (along n) and w_t (along t, spins included).
+inline ContactSprings springs_at(const ContactLaw& law, double delta, double xi, double w_n, double w_t, double dt) {
+  return {law.kn * delta, -law.ks * xi, 1.0 / (1.0 + dt * law.eta_n * w_n), 1.0 / (1.0 + dt * law.eta_s * w_t), w_n, w_t};
+}
 
 // The contact's dashpot forces, updated in place by a visit.
 struct DashpotForces {

@@ -7,7 +7,7 @@
 
 #include "engine/contact_solve.hpp"
 #include "engine/geometry.hpp"
-#include "engine/pair_sweep.hpp"
+#include "engine/pair_kernels.hpp"
 #include "engine/parallel.hpp"
 
 namespace shearbox {
@@ -29,17 +29,11 @@ DashpotForces dashpots_of(ContactSet& s, std::size_t k) { return {s.dash_n[k], s
 // Fills the geometry and springs of contact k, found at overlap `delta` along unit normal n.
 inline void set_contact(ContactSet& s, std::size_t k, const ContactLaw& law, double nx, double ny, double delta,
                         double arm_i, double arm_j, double w_n, double w_t, double dt) {
-  s.nx[k] = nx;
-  s.ny[k] = ny;
-  s.delta[k] = delta;
-  s.arm_i[k] = arm_i;
-  s.arm_j[k] = arm_j;
-  s.w_n[k] = w_n;
-  s.w_t[k] = w_t;
-  s.spring_n[k] = law.kn * delta;
-  s.spring_t[k] = -law.ks * s.xi[k];
-  s.gain_n[k] = 1.0 / (1.0 + dt * law.eta_n * w_n);
-  s.gain_t[k] = 1.0 / (1.0 + dt * law.eta_s * w_t);
+  const ContactSprings springs = springs_at(law, delta, s.xi[k], w_n, w_t, dt);
+  s.nx[k] = nx, s.ny[k] = ny, s.delta[k] = delta, s.arm_i[k] = arm_i, s.arm_j[k] = arm_j;
+  s.spring_n[k] = springs.spring_n, s.spring_t[k] = springs.spring_t;
+  s.gain_n[k] = springs.gain_n, s.gain_t[k] = springs.gain_t;
+  s.w_n[k] = w_n, s.w_t[k] = w_t;
   s.active[k] = 1;
 }
 
@@ -210,28 +204,13 @@ void World::apply_springs() {
   const double dt = settings_.dt;
   const bool warm = settings_.integrator.warm_start && settings_.integrator.scheme == Scheme::implicit_dashpots;
   Grains& g = grains_;
-  ContactSet& s = pairs_;
+  const PairView view = PairView::of(pairs_, grains_, laws_, dt, warm);
+  const bool vector = settings_.integrator.vector_kernel && avx512_available();
   auto pair_run = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      const std::uint32_t i = s.first[k], j = s.second[k];
-      s.law[k] = static_cast<std::uint32_t>(laws_.index(g.material[i], g.material[j]));
-      const double dx = g.pos[j].x - g.pos[i].x, dy = g.pos[j].y - g.pos[i].y;
-      const double d = std::sqrt(dx * dx + dy * dy);
-      const double ri = g.radius[i], rj = g.radius[j];
-      const double delta = ri + rj - d;
-      if (delta <= 0.0) {
-        set_apart(s, k);
-        continue;
-      }
-      const double nx = d > 0.0 ? dx / d : 1.0, ny = d > 0.0 ? dy / d : 0.0;
-      const double arm_i = ri - 0.5 * delta, arm_j = rj - 0.5 * delta;
-      const double w_n = g.inv_mass[i] + g.inv_mass[j];
-      const double w_t = w_n + arm_i * arm_i * g.inv_inertia[i] + arm_j * arm_j * g.inv_inertia[j];
-      set_contact(s, k, laws_.at(s.law[k]), nx, ny, delta, arm_i, arm_j, w_n, w_t, dt);
-      if (!warm) s.dash_n[k] = s.dash_t[k] = 0.0;
-      apply_impulse(frame_of(s, k), Body{&g.vel[i], g.inv_mass[i], g.inv_inertia[i]},
-                    Body{&g.vel[j], g.inv_mass[j], g.inv_inertia[j]}, dt, s.spring_n[k] + s.dash_n[k],
-                    s.spring_t[k] + s.dash_t[k]);
+    if (vector) {
+      spring_pairs_avx512(view, begin, end);
+    } else {
+      spring_pairs_scalar(view, begin, end);
     }
     return 0.0;
   };
@@ -255,7 +234,7 @@ void World::apply_springs() {
 void World::solve_dashpots_implicit() {
   const double dt = settings_.dt;
   const IntegratorSettings& set = settings_.integrator;
-  const PairSweep view = PairSweep::of(pairs_, grains_, laws_, dt);
+  const PairView view = PairView::of(pairs_, grains_, laws_, dt, set.warm_start);
   const bool vector = set.vector_kernel && avx512_available();
   auto pair_run = [&](std::size_t begin, std::size_t end) {
     return vector ? sweep_pairs_avx512(view, begin, end) : sweep_pairs_scalar(view, begin, end);

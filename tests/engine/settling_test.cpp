@@ -8,7 +8,7 @@
 #include <omp.h>
 
 #include "paper_constants.hpp"
-#include "engine/pair_sweep.hpp"
+#include "engine/pair_kernels.hpp"
 #include "scene/generators.hpp"
 
 namespace shearbox::test {

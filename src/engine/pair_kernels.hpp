@@ -1,0 +1,58 @@
+#pragma once
+// The two hot loops of a step over a run of one colour's grain pairs: the spring pass (contact
+// geometry at x_n, springs and warm-started dashpot forces as impulses) and the Gauss-Seidel
+// sweep of the implicit dashpots. No grain appears twice in a colour, so the pairs of a run are
+// independent and may be handled eight at a time; the vector kernels (AVX-512, used where the
+// processor has it) repeat the scalar arithmetic of contact_solve.hpp operation for operation
+// and give the same bits.
+#include <cstddef>
+#include <cstdint>
+
+#include "engine/contact_law.hpp"
+#include "engine/contacts.hpp"
+#include "engine/grains.hpp"
+
+namespace shearbox {
+
+// Raw views of the arrays the kernels read and write.
+struct PairView {
+  const std::uint32_t* i;
+  const std::uint32_t* j;
+  double *nx, *ny, *arm_i, *arm_j, *delta;
+  double *spring_n, *spring_t, *gain_n, *gain_t, *w_n, *w_t;
+  double* dash_n;
+  double* dash_t;
+  double* fn;
+  double* ft;
+  const double* xi;
+  std::uint32_t* law;
+  std::uint8_t* active;
+  std::uint8_t* sliding;
+  const Position* pos;
+  Velocity* vel;
+  const double* radius;
+  const double* inv_m;
+  const double* inv_i;
+  const std::uint32_t* material;
+  const ContactLaw* laws;
+  std::uint32_t materials;  // the law of materials (a, b) is laws[a * materials + b]
+  double dt;
+  bool warm_start;          // keep the last step's dashpot forces as the first guess
+
+  static PairView of(ContactSet& pairs, Grains& grains, const ContactLawTable& laws, double dt, bool warm_start);
+};
+
+// The spring pass over [begin, end): every candidate's geometry (a candidate apart gets no
+// force and loses its dashpot forces), then each contact's springs and first-guess dashpot
+// forces applied as impulses.
+void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
+void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
+
+// One visit of every active pair in [begin, end); returns the largest velocity change, m/s.
+double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
+double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
+
+// True when this processor runs the AVX-512 kernels.
+bool avx512_available();
+
+}  // namespace shearbox

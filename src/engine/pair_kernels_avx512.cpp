@@ -1,0 +1,254 @@
+// The kernels of pair_kernels.hpp, eight pairs at a time with AVX-512. Every line repeats an
+// operation of the scalar loops (pair_kernels.cpp, contact_solve.hpp) in the same order, with no
+// fused multiply-add (the project builds with -ffp-contract=off), so each lane computes exactly
+// the scalar result. The functions carry their own target attribute: the rest of the program
+// stays portable, and avx512_available() decides at run time whether they may be called.
+#include <immintrin.h>
+
+// GCC 12's own AVX-512 headers trip its -Wmaybe-uninitialized (their _mm512_undefined_* inputs).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+#include <cstring>
+
+#include "engine/contact_solve.hpp"
+#include "engine/pair_kernels.hpp"
+
+namespace shearbox {
+
+static_assert(sizeof(Velocity) == 3 * sizeof(double), "velocities are read as 3 doubles a grain");
+static_assert(sizeof(Position) == 2 * sizeof(double), "positions are read as 2 doubles a grain");
+static_assert(sizeof(ContactLaw) == 5 * sizeof(double), "laws are gathered as 5 doubles a law");
+
+bool avx512_available() {
+  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                                __builtin_cpu_supports("avx2");
+  return available;
+}
+
+namespace {
+
+#define SHEARBOX_AVX512 __attribute__((target("avx512f,avx512dq,avx2")))
+
+SHEARBOX_AVX512 inline __m512d neg(__m512d x) { return _mm512_xor_pd(x, _mm512_set1_pd(-0.0)); }
+SHEARBOX_AVX512 inline __m512d abs(__m512d x) { return _mm512_andnot_pd(_mm512_set1_pd(-0.0), x); }
+// std::max(a, b) is (a < b) ? b : a, which is not what vmaxpd returns for equal zeros or NaN.
+SHEARBOX_AVX512 inline __m512d std_max(__m512d a, __m512d b) {
+  return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), a, b);
+}
+SHEARBOX_AVX512 inline __m512d gather(__mmask8 m, __m256i index, const double* base) {
+  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m, index, base, 8);
+}
+SHEARBOX_AVX512 inline __m256i load_u32(const std::uint32_t* p) {
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+}
+SHEARBOX_AVX512 inline __m256i times3(__m256i g) { return _mm256_add_epi32(g, _mm256_add_epi32(g, g)); }
+SHEARBOX_AVX512 inline __mmask8 load_mask(const std::uint8_t* bytes8) {
+  std::uint64_t bytes;
+  std::memcpy(&bytes, bytes8, 8);
+  return _mm512_test_epi64_mask(_mm512_maskz_cvtepu8_epi64(0xff, _mm_cvtsi64_si128(static_cast<long long>(bytes))),
+                                _mm512_set1_epi64(0xff));
+}
+
+// Gathers are slow on some processors and scatters slower, so the grains' records are read as
+// pairs of doubles and de-interleaved, and written back with plain stores.
+SHEARBOX_AVX512 inline __m512d pack4(const double* a, const double* b, const double* c, const double* d) {
+  const __m256d ab = _mm256_insertf128_pd(_mm256_zextpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(b), 1);
+  const __m256d cd = _mm256_insertf128_pd(_mm256_zextpd128_pd256(_mm_loadu_pd(c)), _mm_loadu_pd(d), 1);
+  return _mm512_insertf64x4(_mm512_zextpd256_pd512(ab), cd, 1);
+}
+
+// The first two doubles of eight records `Stride` doubles long, at base + g[k] * Stride.
+struct Pairs8 {
+  __m512d x, y;
+};
+template <int Stride>
+SHEARBOX_AVX512 inline Pairs8 load_pairs(const double* base, const std::uint32_t* g) {
+  auto at = [&](int k) { return base + std::size_t(g[k]) * Stride; };
+  const __m512d lo = pack4(at(0), at(1), at(2), at(3)), hi = pack4(at(4), at(5), at(6), at(7));
+  const __m512i even = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), odd = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
+  return {_mm512_permutex2var_pd(lo, even, hi), _mm512_permutex2var_pd(lo, odd, hi)};
+}
+
+// The velocities of eight grains as three vectors.
+struct Velocities8 {
+  __m512d x, y, w;
+};
+SHEARBOX_AVX512 inline Velocities8 load_velocities(const Velocity* vel, const std::uint32_t* g) {
+  const Pairs8 xy = load_pairs<3>(&vel->vx, g);
+  return {xy.x, xy.y, _mm512_i32gather_pd(times3(load_u32(g)), &vel->w, 8)};
+}
+SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t* g, __mmask8 m, const Velocities8& v) {
+  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+  alignas(64) double xy[16], w[8];
+  _mm512_store_pd(xy, _mm512_permutex2var_pd(v.x, first, v.y));
+  _mm512_store_pd(xy + 8, _mm512_permutex2var_pd(v.x, second, v.y));
+  _mm512_store_pd(w, v.w);
+  for (unsigned k = 0; k < 8; ++k) {
+    if (!(m >> k & 1u)) continue;
+    Velocity& out = vel[g[k]];
+    _mm_storeu_pd(&out.vx, _mm_load_pd(xy + 2 * k));
+    out.w = w[k];
+  }
+}
+
+// The laws of eight pairs: broadcast when they share one (the usual case), gathered otherwise.
+struct Laws8 {
+  __m512d kn, ks, eta_n, eta_s, mu;
+};
+SHEARBOX_AVX512 inline Laws8 load_laws(const ContactLaw* laws, __m256i l, __mmask8 m) {
+  const int first = _mm256_extract_epi32(l, 0);
+  if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(l, _mm256_set1_epi32(first))) == -1) {
+    const ContactLaw& c = laws[first];
+    return {_mm512_set1_pd(c.kn), _mm512_set1_pd(c.ks), _mm512_set1_pd(c.eta_n), _mm512_set1_pd(c.eta_s),
+            _mm512_set1_pd(c.mu)};
+  }
+  const __m256i l5 = _mm256_add_epi32(_mm256_slli_epi32(l, 2), l);  // 5 doubles a law
+  const double* base = &laws->kn;
+  return {gather(m, l5, base), gather(m, l5, base + 1), gather(m, l5, base + 2), gather(m, l5, base + 3),
+          gather(m, l5, base + 4)};
+}
+
+// The inverse masses and inertias of both sides of eight pairs.
+struct Inertia8 {
+  __m512d im, ii, jm, ji;
+};
+SHEARBOX_AVX512 inline Inertia8 load_inertia(const PairView& p, std::size_t n, __mmask8 m) {
+  const __m256i gi = load_u32(p.i + n), gj = load_u32(p.j + n);
+  return {gather(m, gi, p.inv_m), gather(m, gi, p.inv_i), gather(m, gj, p.inv_m), gather(m, gj, p.inv_i)};
+}
+
+// apply_impulse(): dt * (-fn n + ft t) to i and its opposite to j.
+SHEARBOX_AVX512 inline void add_impulse(Velocities8& i, Velocities8& j, __m512d dt, __m512d nx, __m512d ny,
+                                        __m512d arm_i, __m512d arm_j, const Inertia8& q, __m512d fn, __m512d ft) {
+  const __m512d px = _mm512_mul_pd(dt, _mm512_sub_pd(_mm512_mul_pd(neg(fn), nx), _mm512_mul_pd(ft, ny)));
+  const __m512d py = _mm512_mul_pd(dt, _mm512_add_pd(_mm512_mul_pd(neg(fn), ny), _mm512_mul_pd(ft, nx)));
+  i.x = _mm512_add_pd(i.x, _mm512_mul_pd(px, q.im));
+  i.y = _mm512_add_pd(i.y, _mm512_mul_pd(py, q.im));
+  i.w = _mm512_add_pd(i.w, _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(dt, arm_i), ft), q.ii));
+  j.x = _mm512_sub_pd(j.x, _mm512_mul_pd(px, q.jm));
+  j.y = _mm512_sub_pd(j.y, _mm512_mul_pd(py, q.jm));
+  j.w = _mm512_add_pd(j.w, _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(dt, arm_j), ft), q.ji));
+}
+
+}  // namespace
+
+SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const __m512d half = _mm512_set1_pd(0.5);
+  std::size_t k = begin;
+  for (; k + 8 <= end; k += 8) {
+    const __m256i gi = load_u32(p.i + k), gj = load_u32(p.j + k);
+    const __m256i mi = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gi, 4);
+    const __m256i mj = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gj, 4);
+    const __m256i law = _mm256_add_epi32(_mm256_mullo_epi32(mi, _mm256_set1_epi32(int(p.materials))), mj);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p.law + k), law);
+    const Pairs8 pi = load_pairs<2>(&p.pos->x, p.i + k), pj = load_pairs<2>(&p.pos->x, p.j + k);
+    const __m512d dx = _mm512_sub_pd(pj.x, pi.x), dy = _mm512_sub_pd(pj.y, pi.y);
+    const __m512d d = _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)));
+    const __m512d ri = gather(0xff, gi, p.radius), rj = gather(0xff, gj, p.radius);
+    const __m512d delta = _mm512_sub_pd(_mm512_add_pd(ri, rj), d);
+    const __mmask8 m = _mm512_cmp_pd_mask(delta, zero, _CMP_NLE_UQ);  // not (delta <= 0): touching
+    const __mmask8 apart = static_cast<__mmask8>(~m);
+    for (unsigned l = 0; l < 8; ++l) {
+      p.active[k + l] = static_cast<std::uint8_t>(m >> l & 1u);
+      if (apart >> l & 1u) p.sliding[k + l] = 0;
+    }
+    for (double* zeroed : {p.dash_n, p.dash_t, p.fn, p.ft}) _mm512_mask_storeu_pd(zeroed + k, apart, zero);
+    if (m == 0) continue;
+
+    const __mmask8 separated = _mm512_cmp_pd_mask(d, zero, _CMP_GT_OQ);
+    const __m512d nx = _mm512_mask_blend_pd(separated, one, _mm512_div_pd(dx, d));
+    const __m512d ny = _mm512_mask_blend_pd(separated, zero, _mm512_div_pd(dy, d));
+    const __m512d arm_i = _mm512_sub_pd(ri, _mm512_mul_pd(half, delta));
+    const __m512d arm_j = _mm512_sub_pd(rj, _mm512_mul_pd(half, delta));
+    const Inertia8 q = load_inertia(p, k, 0xff);
+    const __m512d w_n = _mm512_add_pd(q.im, q.jm);
+    const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(arm_i, arm_i), q.ii)),
+                                      _mm512_mul_pd(_mm512_mul_pd(arm_j, arm_j), q.ji));
+    const Laws8 c = load_laws(p.laws, law, 0xff);
+    // springs_at()
+    const __m512d spring_n = _mm512_mul_pd(c.kn, delta);
+    const __m512d spring_t = _mm512_mul_pd(neg(c.ks), _mm512_loadu_pd(p.xi + k));
+    const __m512d gain_n = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, c.eta_n), w_n)));
+    const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, c.eta_s), w_t)));
+    _mm512_mask_storeu_pd(p.nx + k, m, nx);
+    _mm512_mask_storeu_pd(p.ny + k, m, ny);
+    _mm512_mask_storeu_pd(p.delta + k, m, delta);
+    _mm512_mask_storeu_pd(p.arm_i + k, m, arm_i);
+    _mm512_mask_storeu_pd(p.arm_j + k, m, arm_j);
+    _mm512_mask_storeu_pd(p.spring_n + k, m, spring_n);
+    _mm512_mask_storeu_pd(p.spring_t + k, m, spring_t);
+    _mm512_mask_storeu_pd(p.gain_n + k, m, gain_n);
+    _mm512_mask_storeu_pd(p.gain_t + k, m, gain_t);
+    _mm512_mask_storeu_pd(p.w_n + k, m, w_n);
+    _mm512_mask_storeu_pd(p.w_t + k, m, w_t);
+    __m512d dn = zero, dt0 = zero;
+    if (p.warm_start) {
+      dn = _mm512_loadu_pd(p.dash_n + k);
+      dt0 = _mm512_loadu_pd(p.dash_t + k);
+    } else {
+      _mm512_mask_storeu_pd(p.dash_n + k, m, zero);
+      _mm512_mask_storeu_pd(p.dash_t + k, m, zero);
+    }
+    Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
+    add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, _mm512_add_pd(spring_n, dn), _mm512_add_pd(spring_t, dt0));
+    store_velocities(p.vel, p.i + k, m, a);
+    store_velocities(p.vel, p.j + k, m, b);
+  }
+  spring_pairs_scalar(p, k, end);
+}
+
+SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0);
+  __m512d largest = zero;
+  std::size_t n = begin;
+  for (; n + 8 <= end; n += 8) {
+    const __mmask8 m = load_mask(p.active + n);
+    if (m == 0) continue;
+    Velocities8 a = load_velocities(p.vel, p.i + n), b = load_velocities(p.vel, p.j + n);
+    const Inertia8 q = load_inertia(p, n, m);
+    const Laws8 law = load_laws(p.laws, load_u32(p.law + n), m);
+    const __m512d nx = _mm512_loadu_pd(p.nx + n), ny = _mm512_loadu_pd(p.ny + n);
+    const __m512d arm_i = _mm512_loadu_pd(p.arm_i + n), arm_j = _mm512_loadu_pd(p.arm_j + n);
+    const __m512d spring_n = _mm512_loadu_pd(p.spring_n + n), spring_t = _mm512_loadu_pd(p.spring_t + n);
+    const __m512d gain_n = _mm512_loadu_pd(p.gain_n + n), gain_t = _mm512_loadu_pd(p.gain_t + n);
+    const __m512d w_n = _mm512_loadu_pd(p.w_n + n), w_t = _mm512_loadu_pd(p.w_t + n);
+    const __m512d dn0 = _mm512_loadu_pd(p.dash_n + n), dt0 = _mm512_loadu_pd(p.dash_t + n);
+
+    // relative()
+    const __m512d dvx = _mm512_sub_pd(a.x, b.x), dvy = _mm512_sub_pd(a.y, b.y);
+    const __m512d approach = _mm512_add_pd(_mm512_mul_pd(dvx, nx), _mm512_mul_pd(dvy, ny));
+    const __m512d slide = _mm512_add_pd(
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(neg(dvx), ny), _mm512_mul_pd(dvy, nx)), _mm512_mul_pd(a.w, arm_i)),
+        _mm512_mul_pd(b.w, arm_j));
+    // solve_contact()
+    __m512d dash_n = _mm512_add_pd(dn0, _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(law.eta_n, approach), dn0), gain_n));
+    const __mmask8 pulls = _mm512_cmp_pd_mask(_mm512_add_pd(spring_n, dash_n), zero, _CMP_LT_OQ);
+    dash_n = _mm512_mask_blend_pd(pulls, dash_n, neg(spring_n));
+    const __m512d fn = _mm512_add_pd(spring_n, dash_n);
+    __m512d dash_t =
+        _mm512_add_pd(dt0, _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(neg(law.eta_s), slide), dt0), gain_t));
+    const __m512d ft = _mm512_add_pd(spring_t, dash_t);
+    const __m512d cap = _mm512_mul_pd(law.mu, fn);
+    const __mmask8 slides = _mm512_cmp_pd_mask(abs(ft), cap, _CMP_GT_OQ);
+    const __m512d capped = _mm512_or_pd(_mm512_andnot_pd(sign, cap), _mm512_and_pd(ft, sign));  // copysign
+    dash_t = _mm512_mask_blend_pd(slides, dash_t, _mm512_sub_pd(capped, spring_t));
+    const __m512d d_n = _mm512_sub_pd(dash_n, dn0), d_t = _mm512_sub_pd(dash_t, dt0);
+    _mm512_mask_storeu_pd(p.dash_n + n, m, dash_n);
+    _mm512_mask_storeu_pd(p.dash_t + n, m, dash_t);
+    for (unsigned k = 0; k < 8; ++k)
+      if (m >> k & 1u) p.sliding[n + k] = static_cast<std::uint8_t>(slides >> k & 1u);
+    add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, d_n, d_t);
+    store_velocities(p.vel, p.i + n, m, a);
+    store_velocities(p.vel, p.j + n, m, b);
+    const __m512d change = _mm512_mul_pd(dt, std_max(_mm512_mul_pd(abs(d_n), w_n), _mm512_mul_pd(abs(d_t), w_t)));
+    largest = _mm512_mask_mov_pd(largest, m, std_max(largest, change));
+  }
+  double lanes[8];
+  _mm512_storeu_pd(lanes, largest);
+  double result = sweep_pairs_scalar(p, n, end);
+  for (double x : lanes) result = std::max(result, x);
+  return result;
+}
+
+}  // namespace shearbox
