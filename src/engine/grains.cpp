@@ -9,8 +9,7 @@ void Grains::permute(const std::vector<std::uint32_t>& order) {
   permute_by(vel, order);
   permute_by(angle, order);
   permute_by(radius, order);
-  permute_by(inv_mass, order);
-  permute_by(inv_inertia, order);
+  permute_by(inverse, order);
   permute_by(material, order);
   permute_by(id, order);
   permute_by(tag, order);

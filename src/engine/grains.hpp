@@ -13,6 +13,11 @@ struct Velocity {
   double w = 0.0;   // spin, rad/s, counter-clockwise positive
 };
 
+struct InverseMass {
+  double mass = 0.0;     // 1/kg
+  double inertia = 0.0;  // 1/(kg m^2)
+};
+
 struct Position {
   double x = 0.0;  // m
   double y = 0.0;  // m
@@ -29,15 +34,14 @@ struct Grains {
   std::vector<Velocity> vel;        // translation and spin
   std::vector<double> angle;        // rad, integrated spin (for output only)
   std::vector<double> radius;       // m
-  std::vector<double> inv_mass;     // 1/kg
-  std::vector<double> inv_inertia;  // 1/(kg m^2)
+  std::vector<InverseMass> inverse;  // 1/m and 1/I, side by side: every contact visit reads both
   std::vector<std::uint32_t> material;
   std::vector<std::uint32_t> id;    // stable identity: index in the scene as given
   std::vector<std::int32_t> tag;    // free label kept with the grain (e.g. initial layer)
 
   std::size_t size() const { return pos.size(); }
-  double mass(std::size_t i) const { return 1.0 / inv_mass[i]; }
-  double inertia(std::size_t i) const { return 1.0 / inv_inertia[i]; }
+  double mass(std::size_t i) const { return 1.0 / inverse[i].mass; }
+  double inertia(std::size_t i) const { return 1.0 / inverse[i].inertia; }
 
   void add(Position p, Velocity v, double r, double density, std::uint32_t mat, std::int32_t label = 0) {
     const double m = disk_mass(density, r);
@@ -45,8 +49,7 @@ struct Grains {
     vel.push_back(v);
     angle.push_back(0.0);
     radius.push_back(r);
-    inv_mass.push_back(1.0 / m);
-    inv_inertia.push_back(1.0 / disk_inertia(m, r));
+    inverse.push_back({1.0 / m, 1.0 / disk_inertia(m, r)});
     material.push_back(mat);
     id.push_back(static_cast<std::uint32_t>(id.size()));
     tag.push_back(label);

@@ -9,8 +9,8 @@ PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, dou
           s.arm_j.data(),    s.delta.data(),    s.spring_n.data(), s.spring_t.data(),  s.gain_n.data(),
           s.gain_t.data(),   s.w_n.data(),      s.w_t.data(),    s.dash_n.data(),      s.dash_t.data(),
           s.fn.data(),       s.ft.data(),       s.xi.data(),     s.law.data(),         s.active.data(),
-          s.sliding.data(),  g.pos.data(),      g.vel.data(),    g.radius.data(),      g.inv_mass.data(),
-          g.inv_inertia.data(), g.material.data(), laws.data(), static_cast<std::uint32_t>(laws.materials()), dt,
+          s.sliding.data(),  g.pos.data(),      g.vel.data(),    g.radius.data(),      g.inverse.data(),
+          g.material.data(), laws.data(), static_cast<std::uint32_t>(laws.materials()), dt,
           warm_start};
 }
 
@@ -29,15 +29,15 @@ void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) 
     }
     const double nx = d > 0.0 ? dx / d : 1.0, ny = d > 0.0 ? dy / d : 0.0;
     const double arm_i = ri - 0.5 * delta, arm_j = rj - 0.5 * delta;
-    const double w_n = p.inv_m[i] + p.inv_m[j];
-    const double w_t = w_n + arm_i * arm_i * p.inv_i[i] + arm_j * arm_j * p.inv_i[j];
+    const double w_n = p.inverse[i].mass + p.inverse[j].mass;
+    const double w_t = w_n + arm_i * arm_i * p.inverse[i].inertia + arm_j * arm_j * p.inverse[j].inertia;
     const ContactSprings s = springs_at(p.laws[p.law[k]], delta, p.xi[k], w_n, w_t, p.dt);
     p.nx[k] = nx, p.ny[k] = ny, p.delta[k] = delta, p.arm_i[k] = arm_i, p.arm_j[k] = arm_j;
     p.spring_n[k] = s.spring_n, p.spring_t[k] = s.spring_t, p.gain_n[k] = s.gain_n, p.gain_t[k] = s.gain_t;
     p.w_n[k] = w_n, p.w_t[k] = w_t;
     p.active[k] = 1;
     if (!p.warm_start) p.dash_n[k] = p.dash_t[k] = 0.0;
-    apply_impulse({nx, ny, arm_i, arm_j}, Body{&p.vel[i], p.inv_m[i], p.inv_i[i]}, Body{&p.vel[j], p.inv_m[j], p.inv_i[j]},
+    apply_impulse({nx, ny, arm_i, arm_j}, Body{&p.vel[i], p.inverse[i].mass, p.inverse[i].inertia}, Body{&p.vel[j], p.inverse[j].mass, p.inverse[j].inertia},
                   p.dt, s.spring_n + p.dash_n[k], s.spring_t + p.dash_t[k]);
   }
 }
@@ -50,7 +50,7 @@ double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end)
     const ContactFrame f{p.nx[n], p.ny[n], p.arm_i[n], p.arm_j[n]};
     const ContactSprings s{p.spring_n[n], p.spring_t[n], p.gain_n[n], p.gain_t[n], p.w_n[n], p.w_t[n]};
     const double change = solve_contact(f, s, p.laws[p.law[n]], {p.dash_n[n], p.dash_t[n], p.sliding[n]},
-                                        Body{&p.vel[i], p.inv_m[i], p.inv_i[i]}, Body{&p.vel[j], p.inv_m[j], p.inv_i[j]}, p.dt);
+                                        Body{&p.vel[i], p.inverse[i].mass, p.inverse[i].inertia}, Body{&p.vel[j], p.inverse[j].mass, p.inverse[j].inertia}, p.dt);
     largest = std::max(largest, change);
   }
   return largest;

@@ -31,8 +31,7 @@ struct PairView {
   const Position* pos;
   Velocity* vel;
   const double* radius;
-  const double* inv_m;
-  const double* inv_i;
+  const InverseMass* inverse;
   const std::uint32_t* material;
   const ContactLaw* laws;
   std::uint32_t materials;  // the law of materials (a, b) is laws[a * materials + b]

@@ -16,7 +16,8 @@
 namespace shearbox {
 
 static_assert(sizeof(Velocity) == 3 * sizeof(double), "velocities are read as 3 doubles a grain");
-static_assert(sizeof(Position) == 2 * sizeof(double), "positions are read as 2 doubles a grain");
+static_assert(sizeof(Position) == 2 * sizeof(double) && sizeof(InverseMass) == 2 * sizeof(double),
+              "positions and inverse masses are read as 2 doubles a grain");
 static_assert(sizeof(ContactLaw) == 5 * sizeof(double), "laws are gathered as 5 doubles a law");
 
 bool avx512_available() {
@@ -108,13 +109,13 @@ SHEARBOX_AVX512 inline Laws8 load_laws(const ContactLaw* laws, __m256i l, __mmas
           gather(m, l5, base + 4)};
 }
 
-// The inverse masses and inertias of both sides of eight pairs.
+// The inverse masses and inertias of both sides of eight pairs (stored side by side per grain).
 struct Inertia8 {
   __m512d im, ii, jm, ji;
 };
-SHEARBOX_AVX512 inline Inertia8 load_inertia(const PairView& p, std::size_t n, __mmask8 m) {
-  const __m256i gi = load_u32(p.i + n), gj = load_u32(p.j + n);
-  return {gather(m, gi, p.inv_m), gather(m, gi, p.inv_i), gather(m, gj, p.inv_m), gather(m, gj, p.inv_i)};
+SHEARBOX_AVX512 inline Inertia8 load_inertia(const PairView& p, std::size_t n) {
+  const Pairs8 i = load_pairs<2>(&p.inverse->mass, p.i + n), j = load_pairs<2>(&p.inverse->mass, p.j + n);
+  return {i.x, i.y, j.x, j.y};
 }
 
 // apply_impulse(): dt * (-fn n + ft t) to i and its opposite to j.
@@ -161,7 +162,7 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
     const __m512d ny = _mm512_mask_blend_pd(separated, zero, _mm512_div_pd(dy, d));
     const __m512d arm_i = _mm512_sub_pd(ri, _mm512_mul_pd(half, delta));
     const __m512d arm_j = _mm512_sub_pd(rj, _mm512_mul_pd(half, delta));
-    const Inertia8 q = load_inertia(p, k, 0xff);
+    const Inertia8 q = load_inertia(p, k);
     const __m512d w_n = _mm512_add_pd(q.im, q.jm);
     const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(arm_i, arm_i), q.ii)),
                                       _mm512_mul_pd(_mm512_mul_pd(arm_j, arm_j), q.ji));
@@ -206,7 +207,7 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
     const __mmask8 m = load_mask(p.active + n);
     if (m == 0) continue;
     Velocities8 a = load_velocities(p.vel, p.i + n), b = load_velocities(p.vel, p.j + n);
-    const Inertia8 q = load_inertia(p, n, m);
+    const Inertia8 q = load_inertia(p, n);
     const Laws8 law = load_laws(p.laws, load_u32(p.law + n), m);
     const __m512d nx = _mm512_loadu_pd(p.nx + n), ny = _mm512_loadu_pd(p.ny + n);
     const __m512d arm_i = _mm512_loadu_pd(p.arm_i + n), arm_j = _mm512_loadu_pd(p.arm_j + n);

@@ -30,7 +30,7 @@ StabilityReport stability_limits(const Grains& grains, const Walls& walls, const
   std::set<std::uint32_t> wall_materials;
   for (const Wall& w : walls) wall_materials.insert(w.material);
   double inv_m_max = 0.0;
-  for (std::size_t i = 0; i < grains.size(); ++i) inv_m_max = std::max(inv_m_max, grains.inv_mass[i]);
+  for (std::size_t i = 0; i < grains.size(); ++i) inv_m_max = std::max(inv_m_max, grains.inverse[i].mass);
   // For a disk I = m r^2 / 2, so arm^2/I = 2/m: W_t = 3/m against a wall, 6/m between equals.
   const double w_n_pair = 2.0 * inv_m_max, w_t_pair = 6.0 * inv_m_max;
   const double w_n_wall = inv_m_max, w_t_wall = 3.0 * inv_m_max;

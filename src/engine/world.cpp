@@ -151,8 +151,8 @@ void World::wall_geometry() {
       ny = -ab.x / length(ab);
     }
     const double arm = ri - 0.5 * delta;
-    const double w_n = grains_.inv_mass[i];
-    const double w_t = w_n + arm * arm * grains_.inv_inertia[i];
+    const double w_n = grains_.inverse[i].mass;
+    const double w_t = w_n + arm * arm * grains_.inverse[i].inertia;
     set_contact(s, k, laws_.at(s.law[k]), nx, ny, delta, arm, 0.0, w_n, w_t, dt);
     if (!settings_.integrator.warm_start || settings_.integrator.scheme != Scheme::implicit_dashpots)
       s.dash_n[k] = s.dash_t[k] = 0.0;
@@ -219,7 +219,7 @@ void World::apply_springs() {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
     Velocity wall_velocity = wall_vel_[w.second[k]];  // immovable: inverse mass 0
-    apply_impulse(frame_of(w, k), Body{&g.vel[i], g.inv_mass[i], g.inv_inertia[i]}, Body{&wall_velocity, 0.0, 0.0}, dt,
+    apply_impulse(frame_of(w, k), Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0}, dt,
                   w.spring_n[k] + w.dash_n[k], w.spring_t[k] + w.dash_t[k]);
     return 0.0;
   };
@@ -246,7 +246,7 @@ void World::solve_dashpots_implicit() {
     const std::uint32_t i = w.first[k];
     Velocity wall_velocity = wall_vel_[w.second[k]];
     return solve_contact(frame_of(w, k), springs_of(w, k), laws_.at(w.law[k]), dashpots_of(w, k),
-                         Body{&g.vel[i], g.inv_mass[i], g.inv_inertia[i]}, Body{&wall_velocity, 0.0, 0.0}, dt);
+                         Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0}, dt);
   };
   int sweep = 0;
   double residual = 0.0;
@@ -296,7 +296,7 @@ void World::apply_dashpots_explicit() {
     for (std::size_t k = begin; k < end; ++k) {
       if (!pairs_.active[k]) continue;
       const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-      visit(pairs_, k, Body{&g.vel[i], g.inv_mass[i], g.inv_inertia[i]}, Body{&g.vel[j], g.inv_mass[j], g.inv_inertia[j]},
+      visit(pairs_, k, Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&g.vel[j], g.inverse[j].mass, g.inverse[j].inertia},
             vel_old_[i], vel_old_[j]);
     }
     return 0.0;
@@ -305,7 +305,7 @@ void World::apply_dashpots_explicit() {
     if (!wall_contacts_.active[k]) return 0.0;
     const std::uint32_t i = wall_contacts_.first[k];
     Velocity wall_velocity = wall_vel_[wall_contacts_.second[k]];
-    visit(wall_contacts_, k, Body{&g.vel[i], g.inv_mass[i], g.inv_inertia[i]}, Body{&wall_velocity, 0.0, 0.0},
+    visit(wall_contacts_, k, Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0},
           vel_old_[i], wall_velocity);
     return 0.0;
   };
@@ -405,7 +405,7 @@ double World::kinetic_energy() const {
   };
   return blocked_reduce<Sum>(grains_.size(), [&](Sum& s, std::size_t i) {
     const Velocity& v = grains_.vel[i];
-    s.e += 0.5 * (v.vx * v.vx + v.vy * v.vy) / grains_.inv_mass[i] + 0.5 * v.w * v.w / grains_.inv_inertia[i];
+    s.e += 0.5 * (v.vx * v.vx + v.vy * v.vy) / grains_.inverse[i].mass + 0.5 * v.w * v.w / grains_.inverse[i].inertia;
   }).e;
 }
 
@@ -443,7 +443,7 @@ double World::potential_energy() const {
   };
   const Vec2 g = settings_.gravity;
   return blocked_reduce<Sum>(grains_.size(), [&](Sum& s, std::size_t i) {
-    s.e -= (g.x * grains_.pos[i].x + g.y * grains_.pos[i].y) / grains_.inv_mass[i];
+    s.e -= (g.x * grains_.pos[i].x + g.y * grains_.pos[i].y) / grains_.inverse[i].mass;
   }).e;
 }
 

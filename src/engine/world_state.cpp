@@ -38,8 +38,7 @@ void put(ByteWriter& out, const Grains& g) {
   for (const Velocity& v : g.vel) out.put(v.vx), out.put(v.vy), out.put(v.w);
   out.put_vector(g.angle);
   out.put_vector(g.radius);
-  out.put_vector(g.inv_mass);
-  out.put_vector(g.inv_inertia);
+  for (const InverseMass& q : g.inverse) out.put(q.mass), out.put(q.inertia);
   out.put_vector(g.material);
   out.put_vector(g.id);
   out.put_vector(g.tag);
@@ -52,12 +51,12 @@ void get(ByteReader& in, Grains& g) {
   for (Velocity& v : g.vel) v.vx = in.get<double>(), v.vy = in.get<double>(), v.w = in.get<double>();
   g.angle = in.get_vector<double>();
   g.radius = in.get_vector<double>();
-  g.inv_mass = in.get_vector<double>();
-  g.inv_inertia = in.get_vector<double>();
+  g.inverse.resize(n);
+  for (InverseMass& q : g.inverse) q.mass = in.get<double>(), q.inertia = in.get<double>();
   g.material = in.get_vector<std::uint32_t>();
   g.id = in.get_vector<std::uint32_t>();
   g.tag = in.get_vector<std::int32_t>();
-  for (std::size_t m : {g.angle.size(), g.radius.size(), g.inv_mass.size(), g.inv_inertia.size(), g.material.size(),
+  for (std::size_t m : {g.angle.size(), g.radius.size(), g.material.size(),
                         g.id.size(), g.tag.size()})
     if (m != n) throw std::runtime_error("checkpoint: grain arrays differ in length");
 }

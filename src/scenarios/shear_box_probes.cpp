@@ -102,7 +102,7 @@ double ShearBoxProbes::upper_momentum(const World& world) const {
   const Grains& g = world.grains();
   double p = 0.0;
   for (std::size_t i = 0; i < g.size(); ++i)
-    if (upper_[g.id[i]]) p += g.vel[i].vx / g.inv_mass[i];
+    if (upper_[g.id[i]]) p += g.vel[i].vx / g.inverse[i].mass;
   return p;
 }
 
@@ -160,7 +160,7 @@ void ShearBoxProbes::after_step(const World& world) {
     const bool now = g.pos[i].y > plane;
     std::uint8_t& was = upper_[g.id[i]];
     if (now == bool(was)) continue;
-    in.flux += (now ? 1.0 : -1.0) * g.vel[i].vx / g.inv_mass[i] / dt;
+    in.flux += (now ? 1.0 : -1.0) * g.vel[i].vx / g.inverse[i].mass / dt;
     (now ? in.crossed_up : in.crossed_down) += 1;
     was = now;
   }
@@ -198,9 +198,9 @@ double ShearBoxProbes::inertial_number(const World& world, double& zone_width) c
   const Grains& g = world.grains();
   double weight = 0.0, mass = 0.0, area = 0.0;
   for (std::size_t i = 0; i < g.size(); ++i) {
-    mass += 1.0 / g.inv_mass[i];
+    mass += 1.0 / g.inverse[i].mass;
     area += std::numbers::pi * g.radius[i] * g.radius[i];
-    if (g.pos[i].y > spec_.shear_plane) weight += std::abs(world.settings().gravity.y) / g.inv_mass[i];
+    if (g.pos[i].y > spec_.shear_plane) weight += std::abs(world.settings().gravity.y) / g.inverse[i].mass;
   }
   const double lid = walls_.lid != SIZE_MAX ? std::max(0.0, world.walls()[walls_.lid].force.y) : 0.0;
   const double pressure = (weight + lid) / spec_.width, density = mass / area;
