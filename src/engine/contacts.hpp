@@ -68,14 +68,21 @@ struct ContactSet {
   void permute(const std::vector<std::uint32_t>& order);
 };
 
-// Contact order for the Gauss-Seidel sweeps: candidates grouped in colours such that no grain
-// appears twice in one colour (pairs and wall contacts together). The order (colour by colour,
-// pairs then wall contacts, list order within a colour) depends only on the list, never on the
-// number of threads, so results are bit-identical.
+// Contact order for the Gauss-Seidel sweeps. The grains are split in two regions by index (the
+// lower half and the upper half; after the spatial reordering of the neighbour list these are
+// two halves of the bed), and the candidates in three groups: those within region 0, those
+// within region 1, and those that join the two. Each group is coloured so that no grain appears
+// twice in a colour (pairs and wall contacts together). The order is group by group, colour by
+// colour, pairs then wall contacts, list order within a colour. It depends only on the list,
+// never on the number of threads: two threads may take the two regions at once (they share no
+// grain) and then the joining group, and a colour may be split among threads, without changing
+// a bit of the result.
 struct Colouring {
+  static constexpr std::size_t kGroups = 3;  // region 0, region 1, joining both
   std::vector<std::uint32_t> pair_offsets;  // colour c holds pairs [pair_offsets[c], pair_offsets[c+1])
   std::vector<std::uint32_t> wall_offsets;  // and wall_order[wall_offsets[c]..[c+1])
   std::vector<std::uint32_t> wall_order;
+  std::uint32_t group_begin[kGroups + 1] = {0, 0, 0, 0};  // group g holds colours [group_begin[g], [g+1])
   std::size_t colours() const { return pair_offsets.empty() ? 0 : pair_offsets.size() - 1; }
 };
 

@@ -213,33 +213,51 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
 
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
                      Colouring& colouring) {
-  std::vector<std::uint64_t> used(grain_count, 0);
-  std::vector<std::uint8_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
-  std::size_t colours = 1;
-  auto pick = [&](std::uint64_t mask) -> std::uint8_t {
-    if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
-                                             "reduce neighbor.skin or the size ratio of the grains");
-    const auto c = static_cast<std::uint8_t>(std::countr_one(mask));
-    colours = std::max<std::size_t>(colours, std::size_t(c) + 1);
-    return c;
+  const std::size_t half = grain_count / 2;
+  auto region = [&](std::uint32_t i) { return i < half ? 0u : 1u; };
+  auto pair_group = [&](std::size_t k) {
+    const unsigned a = region(pairs.first[k]), b = region(pairs.second[k]);
+    return a == b ? a : 2u;
   };
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const std::uint32_t i = pairs.first[k], j = pairs.second[k];
-    const std::uint8_t c = pick(used[i] | used[j]);
-    pair_colour[k] = c;
-    used[i] |= std::uint64_t(1) << c;
-    used[j] |= std::uint64_t(1) << c;
+  // Greedy colouring, group by group; colours are numbered across the groups.
+  std::vector<std::uint64_t> used(grain_count, 0);
+  std::vector<std::uint32_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
+  std::uint32_t first = 0;
+  for (unsigned group = 0; group < Colouring::kGroups; ++group) {
+    colouring.group_begin[group] = first;
+    std::uint32_t colours = 0;
+    auto pick = [&](std::uint64_t mask) -> std::uint32_t {
+      if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
+                                               "reduce neighbor.skin or the size ratio of the grains");
+      const auto c = static_cast<std::uint32_t>(std::countr_one(mask));
+      colours = std::max(colours, c + 1);
+      return c;
+    };
+    std::fill(used.begin(), used.end(), 0);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if (pair_group(k) != group) continue;
+      const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+      const std::uint32_t c = pick(used[i] | used[j]);
+      pair_colour[k] = first + c;
+      used[i] |= std::uint64_t(1) << c;
+      used[j] |= std::uint64_t(1) << c;
+    }
+    if (group < 2) {  // a wall contact belongs to its grain's region
+      for (std::size_t k = 0; k < wall_contacts.size(); ++k) {
+        const std::uint32_t i = wall_contacts.first[k];
+        if (region(i) != group) continue;
+        const std::uint32_t c = pick(used[i]);
+        wall_colour[k] = first + c;
+        used[i] |= std::uint64_t(1) << c;
+      }
+    }
+    first += colours;
   }
-  for (std::size_t k = 0; k < wall_contacts.size(); ++k) {
-    const std::uint32_t i = wall_contacts.first[k];
-    const std::uint8_t c = pick(used[i]);
-    wall_colour[k] = c;
-    used[i] |= std::uint64_t(1) << c;
-  }
-  auto bucket = [&](const std::vector<std::uint8_t>& colour, std::vector<std::uint32_t>& offsets,
+  colouring.group_begin[Colouring::kGroups] = first;
+  auto bucket = [&](const std::vector<std::uint32_t>& colour, std::vector<std::uint32_t>& offsets,
                     std::vector<std::uint32_t>& order) {
-    offsets.assign(colours + 1, 0);
-    for (std::uint8_t c : colour) ++offsets[std::size_t(c) + 1];
+    offsets.assign(std::size_t(first) + 1, 0);
+    for (std::uint32_t c : colour) ++offsets[std::size_t(c) + 1];
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     order.resize(colour.size());
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);

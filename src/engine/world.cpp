@@ -13,12 +13,9 @@
 namespace shearbox {
 namespace {
 
-// Below this many grain pairs (a bed of about 6000 grains) the contact passes run on one thread:
-// each colour costs the team a barrier, and on a shared machine a barrier waits for a thread
-// that another process may hold (docs/performance.md).
-constexpr std::size_t kPairsParallel = 16384;
-// A colour's pairs are handed to threads in runs of this many (a multiple of the vector width).
-constexpr std::size_t kRun = 256;
+// Below this many candidate pairs the contact passes run on one thread: a pass costs the team
+// two barriers (docs/performance.md).
+constexpr std::size_t kPairsParallel = 2000;
 
 ContactFrame frame_of(const ContactSet& s, std::size_t k) { return {s.nx[k], s.ny[k], s.arm_i[k], s.arm_j[k]}; }
 ContactSprings springs_of(const ContactSet& s, std::size_t k) {
@@ -57,37 +54,34 @@ World::World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings set
 
 bool World::threaded() const { return pairs_.size() >= kPairsParallel && omp_get_max_threads() > 1; }
 
-// Visits every candidate in the fixed colour order: the pairs of colour 0 (in runs handed to
-// pair_run(begin, end)), the wall contacts of colour 0 (one by one to wall_visit(k)), the pairs
-// of colour 1, ... No grain appears twice within a colour, so a colour may be split among threads
-// without changing a single bit. With `team`, every thread of the current parallel region calls
-// this and shares each colour; without, one thread runs it alone and touches no OpenMP construct
-// (even a one-thread team's barrier costs a system call in libgomp, dozens of them a step).
-// Returns the largest value this thread's visits returned.
+// Visits every candidate in the fixed colour order (Colouring): group by group, and within a
+// colour its pairs (handed to pair_run(begin, end)) then its wall contacts (one by one to
+// wall_visit(k)). With `team`, every thread of the current parallel region calls this: threads 0
+// and 1 take the two regions at once (they share no grain), then thread 0 the group joining
+// them, with a barrier after each stage; any further threads wait. Without, one thread runs it
+// alone and touches no OpenMP construct (even a one-thread team's barrier costs libgomp a system
+// call). Either way the result is the same to the bit. Returns the largest value this thread's
+// visits returned.
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
-  const std::size_t colours = colouring_.colours();
-  for (std::size_t c = 0; c < colours; ++c) {
-    const std::size_t begin = colouring_.pair_offsets[c], end = colouring_.pair_offsets[c + 1];
-    const long wall_begin = long(colouring_.wall_offsets[c]), wall_end = long(colouring_.wall_offsets[c + 1]);
-    if (!team) {
-      largest = std::max(largest, pair_run(begin, end));
-      for (long m = wall_begin; m < wall_end; ++m)
-        largest = std::max(largest, wall_visit(colouring_.wall_order[std::size_t(m)]));
-      continue;
+  auto colours = [&](std::uint32_t from, std::uint32_t to) {
+    for (std::uint32_t c = from; c < to; ++c) {
+      largest = std::max(largest, pair_run(colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1]));
+      for (std::uint32_t m = colouring_.wall_offsets[c]; m < colouring_.wall_offsets[c + 1]; ++m)
+        largest = std::max(largest, wall_visit(colouring_.wall_order[m]));
     }
-    const long runs = long((end - begin + kRun - 1) / kRun);
-#pragma omp for schedule(static) nowait
-    for (long r = 0; r < runs; ++r) {
-      const std::size_t b = begin + std::size_t(r) * kRun;
-      largest = std::max(largest, pair_run(b, std::min(end, b + kRun)));
-    }
-    // The wall contacts of a colour touch none of its pairs' grains: no barrier between the two.
-#pragma omp for schedule(static)
-    for (long m = wall_begin; m < wall_end; ++m)
-      largest = std::max(largest, wall_visit(colouring_.wall_order[std::size_t(m)]));
+  };
+  const std::uint32_t* group = colouring_.group_begin;
+  if (!team) {
+    colours(group[0], group[Colouring::kGroups]);
+    return largest;
   }
+  const int t = omp_get_thread_num();
+  if (t < 2) colours(group[t], group[t + 1]);
+#pragma omp barrier
+  if (t == 0) colours(group[2], group[3]);
+#pragma omp barrier
   return largest;
 }
 

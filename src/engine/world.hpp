@@ -78,6 +78,7 @@ class World {
   const EnergyLedger& ledger() const { return ledger_; }
   const SolverStats& solver_stats() const { return stats_; }
   const NeighborList& neighbor_list() const { return neighbors_; }
+  const Colouring& colouring() const { return colouring_; }
 
   // State energies, J/m: kinetic (translation + spin), gravitational (relative to y = 0) and
   // elastic (springs at the current positions; a stretch not yet released by an opened contact
