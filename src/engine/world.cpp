@@ -54,14 +54,22 @@ World::World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings set
 
 bool World::threaded() const { return pairs_.size() >= kPairsParallel && omp_get_max_threads() > 1; }
 
+// The grains of region r (Colouring): the lower or the upper half of the indices.
+std::pair<std::size_t, std::size_t> World::region_grains(int r) const {
+  const std::size_t half = grains_.size() / 2;
+  return r == 0 ? std::pair{std::size_t{0}, half} : std::pair{half, grains_.size()};
+}
+// The pairs of group g: regions 0 and 1, then those joining them.
+std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
+  return {colouring_.pair_offsets[colouring_.group_begin[g]], colouring_.pair_offsets[colouring_.group_begin[g + 1]]};
+}
+
 // Visits every candidate in the fixed colour order (Colouring): group by group, and within a
 // colour its pairs (handed to pair_run(begin, end)) then its wall contacts (one by one to
-// wall_visit(k)). With `team`, every thread of the current parallel region calls this: threads 0
-// and 1 take the two regions at once (they share no grain), then thread 0 the group joining
-// them, with a barrier after each stage; any further threads wait. Without, one thread runs it
-// alone and touches no OpenMP construct (even a one-thread team's barrier costs libgomp a system
-// call). Either way the result is the same to the bit. Returns the largest value this thread's
-// visits returned.
+// wall_visit(k)). In a team, threads 0 and 1 take the two regions at once (they share no grain)
+// and, after a barrier, thread 0 the group joining them; the caller puts a barrier after. Alone,
+// one thread runs it all. Either way the result is the same to the bit. Returns the largest value
+// this thread's visits returned.
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
@@ -81,39 +89,85 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
   if (t < 2) colours(group[t], group[t + 1]);
 #pragma omp barrier
   if (t == 0) colours(group[2], group[3]);
-#pragma omp barrier
   return largest;
 }
 
+// One step (see world.hpp). With two threads or more and a bed large enough to pay for it, the
+// whole step is one parallel region in which threads 0 and 1 own the two regions of grains and
+// their pairs through every pass, so that a region's data stay in its core's cache; the few
+// serial pieces (walls, the pairs joining the regions) fall to thread 0 between barriers. Every
+// sum is taken region by region and added in a fixed order: the result does not depend on the
+// number of threads.
 void World::step() {
   if (force_rebuild_ || neighbors_.stale(grains_, walls_)) {
     neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_);
     force_rebuild_ = false;
   }
-  start_step();
-  wall_geometry();
-  apply_springs();
-  if (settings_.integrator.scheme == Scheme::implicit_dashpots) {
-    solve_dashpots_implicit();
+  vel_old_.resize(grains_.size());
+  wall_vel_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
+  step_sums_ = {};
+  if (threaded()) {
+    step_largest_.assign(4, 0.0);
+#pragma omp parallel num_threads(2)
+    step_passes(omp_get_num_threads() > 1);
   } else {
-    apply_dashpots_explicit();
+    step_passes(false);
   }
-  finish_contacts();
-  drift();
+  for (const EnergyLedger& part : step_sums_) ledger_ += part;
+  for (Wall& w : walls_) {
+    const Vec2 step = settings_.dt * w.velocity;
+    w.a = w.a + step;
+    w.b = w.b + step;
+    w.displacement = w.displacement + step;
+  }
+  time_ += settings_.dt;
+  ++step_count_;
+  ++stats_.steps;
+}
+
+void World::step_passes(bool team) {
+  const int t = team ? omp_get_thread_num() : 0;
+  auto barrier = [&] {
+    if (team) {
+#pragma omp barrier
+    }
+  };
+  // f(r) for both regions: region t on thread t in a team, one after the other alone.
+  auto each_region = [&](auto&& f) {
+    if (!team) {
+      f(0), f(1);
+    } else if (t < 2) {
+      f(t);
+    }
+  };
+  each_region([&](int r) { start_step(r); });
+  if (t == 0) wall_geometry();
+  barrier();
+  apply_springs(team);
+  barrier();
+  if (settings_.integrator.scheme == Scheme::implicit_dashpots) {
+    solve_dashpots_implicit(team);
+  } else {
+    apply_dashpots_explicit(team);
+    barrier();
+  }
+  each_region([&](int r) { step_sums_[std::size_t(r)] = finish_pairs(r); });
+  if (t == 0) step_sums_[2] = finish_pairs(2), step_sums_[3] = finish_walls();
+  barrier();
+  each_region([&](int r) { drift(r); });
 }
 
 // v_n is kept for the energy bookkeeping; gravity acts first.
-void World::start_step() {
+void World::start_step(int region) {
   const double dt = settings_.dt;
   const Vec2 g = settings_.gravity;
-  vel_old_.resize(grains_.size());
-  parallel_for(grains_.size(), [&](std::size_t i) {
+  const auto [begin, end] = region_grains(region);
+  for (std::size_t i = begin; i < end; ++i) {
     vel_old_[i] = grains_.vel[i];
     grains_.vel[i].vx += dt * g.x;
     grains_.vel[i].vy += dt * g.y;
-  });
-  wall_vel_.resize(walls_.size());
-  for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
+  }
 }
 
 // Wall contacts, grain by grain (the list is sorted by grain): few, and serial, because a joint
@@ -194,7 +248,7 @@ double World::drop_duplicate_wall_ends() {
 
 // Pair geometry at x_n, computed here colour by colour, and the explicit springs (with the
 // warm-started dashpot forces) of every contact: v* = v_n + dt M^-1 (F_spring + F_gravity).
-void World::apply_springs() {
+void World::apply_springs(bool team) {
   const double dt = settings_.dt;
   const bool warm = settings_.integrator.warm_start && settings_.integrator.scheme == Scheme::implicit_dashpots;
   Grains& g = grains_;
@@ -213,19 +267,15 @@ void World::apply_springs() {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
     Velocity wall_velocity = wall_vel_[w.second[k]];  // immovable: inverse mass 0
-    apply_impulse(frame_of(w, k), Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0}, dt,
-                  w.spring_n[k] + w.dash_n[k], w.spring_t[k] + w.dash_t[k]);
+    apply_impulse(frame_of(w, k), Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0},
+                  dt, w.spring_n[k] + w.dash_n[k], w.spring_t[k] + w.dash_t[k]);
     return 0.0;
   };
-  if (threaded()) {
-#pragma omp parallel
-    in_colour_order(pair_run, wall_visit, true);
-  } else {
-    in_colour_order(pair_run, wall_visit, false);
-  }
+  in_colour_order(pair_run, wall_visit, team);
 }
 
-void World::solve_dashpots_implicit() {
+// The sweeps; ends with every thread past the last one.
+void World::solve_dashpots_implicit(bool team) {
   const double dt = settings_.dt;
   const IntegratorSettings& set = settings_.integrator;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, set.warm_start);
@@ -244,7 +294,7 @@ void World::solve_dashpots_implicit() {
   };
   int sweep = 0;
   double residual = 0.0;
-  if (!threaded()) {
+  if (!team) {
     while (sweep < set.max_sweeps) {
       residual = in_colour_order(pair_run, wall_visit, false);
       ++sweep;
@@ -252,25 +302,20 @@ void World::solve_dashpots_implicit() {
     }
   } else {
     // Each thread's largest change of a sweep, double-buffered by the sweep's parity so that a
-    // thread may start the next sweep while another still reads this one's.
-    std::vector<double> largest(2 * std::size_t(omp_get_max_threads()), 0.0);
-#pragma omp parallel
-    {
-      const auto t = std::size_t(omp_get_thread_num()), team = std::size_t(omp_get_num_threads());
-      for (int n = 0; n < set.max_sweeps; ++n) {
-        double* slot = largest.data() + std::size_t(n & 1) * team;
-        slot[t] = in_colour_order(pair_run, wall_visit, true);
+    // thread may start the next sweep while the other still reads this one's.
+    const auto t = std::size_t(omp_get_thread_num());
+    for (int n = 0; n < set.max_sweeps; ++n) {
+      double* slot = step_largest_.data() + std::size_t(n & 1) * 2;
+      const double mine = in_colour_order(pair_run, wall_visit, true);
+      if (t < 2) slot[t] = mine;
 #pragma omp barrier
-        double res = 0.0;
-        for (std::size_t k = 0; k < team; ++k) res = std::max(res, slot[k]);
-        if (t == 0) {
-          sweep = n + 1;
-          residual = res;
-        }
-        if (res <= set.tolerance) break;  // every thread sees the same res and stops together
-      }
+      const double res = std::max(slot[0], slot[1]);
+      sweep = n + 1;
+      residual = res;
+      if (res <= set.tolerance) break;  // both threads see the same res and stop together
     }
   }
+  if (team && omp_get_thread_num() != 0) return;
   stats_.sweeps += std::uint64_t(sweep);
   stats_.last_sweeps = sweep;
   stats_.max_sweeps_used = std::max(stats_.max_sweeps_used, sweep);
@@ -279,7 +324,7 @@ void World::solve_dashpots_implicit() {
 }
 
 // Explicit dashpots at v_n (both sides' velocities of the step's start), then their impulses.
-void World::apply_dashpots_explicit() {
+void World::apply_dashpots_explicit(bool team) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   auto visit = [&](ContactSet& s, std::size_t k, Body bi, Body bj, const Velocity& vi, const Velocity& vj) {
@@ -290,8 +335,8 @@ void World::apply_dashpots_explicit() {
     for (std::size_t k = begin; k < end; ++k) {
       if (!pairs_.active[k]) continue;
       const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-      visit(pairs_, k, Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&g.vel[j], g.inverse[j].mass, g.inverse[j].inertia},
-            vel_old_[i], vel_old_[j]);
+      visit(pairs_, k, Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia},
+            Body{&g.vel[j], g.inverse[j].mass, g.inverse[j].inertia}, vel_old_[i], vel_old_[j]);
     }
     return 0.0;
   };
@@ -303,59 +348,59 @@ void World::apply_dashpots_explicit() {
           vel_old_[i], wall_velocity);
     return 0.0;
   };
-  if (threaded()) {
-#pragma omp parallel
-    in_colour_order(pair_run, wall_visit, true);
-  } else {
-    in_colour_order(pair_run, wall_visit, false);
-  }
+  in_colour_order(pair_run, wall_visit, team);
 }
 
-void World::finish_contacts() {
+// Per contact: the recorded forces, the new tangential stretch and the step's energy terms,
+// with velocities averaged over the step so that dKE = dt F.v_mean holds exactly. A candidate
+// that stopped touching this step loses the spring energy its stretch held.
+void World::finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, const Velocity& i_old,
+                           const Velocity& j_new, const Velocity& j_old, EnergyLedger& e) {
   const double dt = settings_.dt;
-  // Per contact: the recorded forces, the new tangential stretch and the step's energy terms,
-  // with velocities averaged over the step so that dKE = dt F.v_mean holds exactly. A candidate
-  // that stopped touching this step loses the spring energy its stretch held.
-  auto finish = [&](ContactSet& s, std::size_t k, const Velocity& i_new, const Velocity& i_old,
-                    const Velocity& j_new, const Velocity& j_old, EnergyLedger& e) {
-    const ContactLaw& law = laws_.at(s.law[k]);
-    if (!s.active[k]) {
-      if (s.xi[k] != 0.0) {
-        e.lost_at_opening += 0.5 * law.ks * s.xi[k] * s.xi[k];
-        s.xi[k] = 0.0;
-      }
-      return;
+  const ContactLaw& law = laws_.at(s.law[k]);
+  if (!s.active[k]) {
+    if (s.xi[k] != 0.0) {
+      e.lost_at_opening += 0.5 * law.ks * s.xi[k] * s.xi[k];
+      s.xi[k] = 0.0;
     }
-    const ContactFrame f = frame_of(s, k);
-    const Relative u_new = relative(f, i_new, j_new), u_old = relative(f, i_old, j_old);
-    const double approach = 0.5 * (u_new.approach + u_old.approach);
-    const double slide = 0.5 * (u_new.slide + u_old.slide);
-    const double fn = s.spring_n[k] + s.dash_n[k], ft = s.spring_t[k] + s.dash_t[k];
-    s.fn[k] = fn;
-    s.ft[k] = ft;
-    e.dissipated_normal += dt * s.dash_n[k] * approach;
-    const double xi_old = s.xi[k];
-    double xi = xi_old + dt * u_new.slide;
-    if (s.sliding[k]) {
-      // The slider rule: the stretch is reset so that spring plus dashpot equal the cap. While
-      // the slider holds, it sets the force, so the step's tangential loss is all its own. (The
-      // rule can also store energy in the reset spring when the dashpot alone exceeds the cap;
-      // the budget shows that as negative slip rather than hiding it.)
-      xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
-      e.dissipated_slip += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
-    } else {
-      e.dissipated_tangential += -dt * s.dash_t[k] * slide;
-    }
-    s.xi[k] = xi;
-  };
+    return;
+  }
+  const ContactFrame f = frame_of(s, k);
+  const Relative u_new = relative(f, i_new, j_new), u_old = relative(f, i_old, j_old);
+  const double approach = 0.5 * (u_new.approach + u_old.approach);
+  const double slide = 0.5 * (u_new.slide + u_old.slide);
+  const double fn = s.spring_n[k] + s.dash_n[k], ft = s.spring_t[k] + s.dash_t[k];
+  s.fn[k] = fn;
+  s.ft[k] = ft;
+  e.dissipated_normal += dt * s.dash_n[k] * approach;
+  const double xi_old = s.xi[k];
+  double xi = xi_old + dt * u_new.slide;
+  if (s.sliding[k]) {
+    // The slider rule: the stretch is reset so that spring plus dashpot equal the cap. While
+    // the slider holds, it sets the force, so the step's tangential loss is all its own. (The
+    // rule can also store energy in the reset spring when the dashpot alone exceeds the cap;
+    // the budget shows that as negative slip rather than hiding it.)
+    xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
+    e.dissipated_slip += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
+  } else {
+    e.dissipated_tangential += -dt * s.dash_t[k] * slide;
+  }
+  s.xi[k] = xi;
+}
 
-  const EnergyLedger pair_energy = blocked_reduce<EnergyLedger>(pairs_.size(), [&](EnergyLedger& e, std::size_t k) {
+EnergyLedger World::finish_pairs(int group) {
+  EnergyLedger e;
+  const auto [begin, end] = group_pairs(group);
+  for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-    finish(pairs_, k, grains_.vel[i], vel_old_[i], grains_.vel[j], vel_old_[j], e);
-  });
-  ledger_ += pair_energy;
+    finish_contact(pairs_, k, grains_.vel[i], vel_old_[i], grains_.vel[j], vel_old_[j], e);
+  }
+  return e;
+}
 
-  EnergyLedger wall_energy;
+EnergyLedger World::finish_walls() {
+  const double dt = settings_.dt;
+  EnergyLedger e;
   for (Wall& w : walls_) {
     w.force = {};
     w.torque = 0.0;
@@ -364,32 +409,24 @@ void World::finish_contacts() {
     const std::uint32_t i = wall_contacts_.first[k];
     Wall& wall = walls_[wall_contacts_.second[k]];
     const Velocity vw{wall.velocity.x, wall.velocity.y, 0.0};
-    finish(wall_contacts_, k, grains_.vel[i], vel_old_[i], vw, vw, wall_energy);
+    finish_contact(wall_contacts_, k, grains_.vel[i], vel_old_[i], vw, vw, e);
     if (!wall_contacts_.active[k]) continue;
     const Vec2 f = wall_contact_force(k);  // on the grain
-    wall_energy.wall_work += dt * dot(f, wall.velocity);
+    e.wall_work += dt * dot(f, wall.velocity);
     wall.force = wall.force - f;
     wall.torque += cross(wall_contact_point(k) - wall.a, Vec2{-f.x, -f.y});
   }
-  ledger_ += wall_energy;
+  return e;
 }
 
-void World::drift() {
+void World::drift(int region) {
   const double dt = settings_.dt;
-  parallel_for(grains_.size(), [&](std::size_t i) {
+  const auto [begin, end] = region_grains(region);
+  for (std::size_t i = begin; i < end; ++i) {
     grains_.pos[i].x += dt * grains_.vel[i].vx;
     grains_.pos[i].y += dt * grains_.vel[i].vy;
     grains_.angle[i] += dt * grains_.vel[i].w;
-  });
-  for (Wall& w : walls_) {
-    const Vec2 step = dt * w.velocity;
-    w.a = w.a + step;
-    w.b = w.b + step;
-    w.displacement = w.displacement + step;
   }
-  time_ += dt;
-  ++step_count_;
-  ++stats_.steps;
 }
 
 double World::kinetic_energy() const {

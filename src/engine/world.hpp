@@ -10,8 +10,10 @@
 //      over the contacts with accumulated dashpot forces; each visit is an exact two-body solve
 //      whose impulse is equal and opposite, and is projected on Fn >= 0 and |Ft| <= mu*Fn;
 //   3. x_{n+1} = x_n + dt v_{n+1}; xi_{n+1} = xi + dt u_t(v_{n+1}).
+#include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
@@ -101,16 +103,22 @@ class World {
  private:
   friend struct WorldStateAccess;  // checkpoints: engine/world_state.hpp
 
-  void start_step();
+  void step_passes(bool team);
+  void start_step(int region);
   void wall_geometry();
   double drop_duplicate_wall_ends();
-  void apply_springs();
-  void solve_dashpots_implicit();
-  void apply_dashpots_explicit();
-  void finish_contacts();
-  void drift();
+  void apply_springs(bool team);
+  void solve_dashpots_implicit(bool team);
+  void apply_dashpots_explicit(bool team);
+  void finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, const Velocity& i_old,
+                      const Velocity& j_new, const Velocity& j_old, EnergyLedger& e);
+  EnergyLedger finish_pairs(int group);
+  EnergyLedger finish_walls();
+  void drift(int region);
   template <class PairRun, class WallVisit>
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
+  std::pair<std::size_t, std::size_t> region_grains(int region) const;
+  std::pair<std::size_t, std::size_t> group_pairs(int group) const;
   bool threaded() const;
 
   Grains grains_;
@@ -123,6 +131,8 @@ class World {
   Colouring colouring_;
   std::vector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
   std::vector<Velocity> wall_vel_;         // wall velocities as bodies of zero inverse mass
+  std::array<EnergyLedger, 4> step_sums_;  // this step's energy terms: regions 0, 1, joining pairs, walls
+  std::vector<double> step_largest_;       // the sweeps' largest changes per thread, by sweep parity
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   EnergyLedger ledger_;
   SolverStats stats_;
