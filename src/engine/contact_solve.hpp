@@ -90,14 +90,15 @@ inline double solve_contact(const ContactFrame& f, const ContactSprings& s, cons
 
 // Explicit dashpots at the relative velocity u of the step's start (the scheme of LAMMPS-like
 // codes), with the same limits.
-inline void explicit_dashpots(const ContactSprings& s, const ContactLaw& law, const Relative& u, DashpotForces d) {
+inline void explicit_dashpots(double spring_n, double spring_t, const ContactLaw& law, const Relative& u,
+                              DashpotForces d) {
   d.dash_n = law.eta_n * u.approach;
-  if (s.spring_n + d.dash_n < 0.0) d.dash_n = -s.spring_n;
-  const double fn = s.spring_n + d.dash_n;
-  double ft = s.spring_t - law.eta_s * u.slide;
+  if (spring_n + d.dash_n < 0.0) d.dash_n = -spring_n;
+  const double fn = spring_n + d.dash_n;
+  double ft = spring_t - law.eta_s * u.slide;
   d.sliding = std::abs(ft) > law.mu * fn;
   if (d.sliding) ft = std::copysign(law.mu * fn, ft);
-  d.dash_t = ft - s.spring_t;
+  d.dash_t = ft - spring_t;
 }
 
 }  // namespace shearbox

@@ -28,16 +28,16 @@ struct ContactSet {
   std::vector<double> spring_t;       // -ks*xi, N/m: tangential spring force on i along t
   std::vector<double> gain_n;         // 1/(1 + dt*eta_n*W_n): the pair's implicit normal response
   std::vector<double> gain_t;         // 1/(1 + dt*eta_s*W_t)
-  std::vector<double> w_n;            // inverse effective mass along n, 1/kg
-  std::vector<double> w_t;            // inverse effective mass along t, spins included, 1/kg
   std::vector<std::uint32_t> law;     // index into the contact-law table
   std::vector<std::uint8_t> active;   // overlapping this step
   std::vector<std::uint8_t> sliding;  // the slider holds |Ft| = mu*Fn this step
-  // Recorded forces of the last step (full vectors are fn*n + ft*t on grain i):
-  std::vector<double> fn;             // total normal force, N/m, >= 0 (never attractive)
-  std::vector<double> ft;             // total tangential force on i along t, N/m
 
   std::size_t size() const { return first.size(); }
+
+  // Forces of the last step (full vectors are fn*n + ft*t on grain i): the total normal force,
+  // N/m, >= 0 (never attractive), and the total tangential force on i along t, N/m.
+  double fn(std::size_t k) const { return active[k] ? spring_n[k] + dash_n[k] : 0.0; }
+  double ft(std::size_t k) const { return active[k] ? spring_t[k] + dash_t[k] : 0.0; }
 
   // Calls f on every array, so that resizing, reordering and checkpoints cannot miss one.
   template <class F>
@@ -53,7 +53,7 @@ struct ContactSet {
   template <class F>
   void for_each_state_array(F&& f) {
     f(xi), f(dash_n), f(dash_t), f(nx), f(ny), f(arm_i), f(arm_j), f(delta), f(spring_n), f(spring_t);
-    f(gain_n), f(gain_t), f(w_n), f(w_t), f(law), f(active), f(sliding), f(fn), f(ft);
+    f(gain_n), f(gain_t), f(law), f(active), f(sliding);
   }
 
   // Every array sized n, all values zero (no contact, no history).

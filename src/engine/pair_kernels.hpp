@@ -19,11 +19,9 @@ struct PairView {
   const std::uint32_t* i;
   const std::uint32_t* j;
   double *nx, *ny, *arm_i, *arm_j, *delta;
-  double *spring_n, *spring_t, *gain_n, *gain_t, *w_n, *w_t;
+  double *spring_n, *spring_t, *gain_n, *gain_t;
   double* dash_n;
   double* dash_t;
-  double* fn;
-  double* ft;
   const double* xi;
   std::uint32_t* law;
   std::uint8_t* active;

@@ -154,7 +154,8 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
       p.active[k + l] = static_cast<std::uint8_t>(m >> l & 1u);
       if (apart >> l & 1u) p.sliding[k + l] = 0;
     }
-    for (double* zeroed : {p.dash_n, p.dash_t, p.fn, p.ft}) _mm512_mask_storeu_pd(zeroed + k, apart, zero);
+    _mm512_mask_storeu_pd(p.dash_n + k, apart, zero);
+    _mm512_mask_storeu_pd(p.dash_t + k, apart, zero);
     if (m == 0) continue;
 
     const __mmask8 separated = _mm512_cmp_pd_mask(d, zero, _CMP_GT_OQ);
@@ -181,8 +182,6 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
     _mm512_mask_storeu_pd(p.spring_t + k, m, spring_t);
     _mm512_mask_storeu_pd(p.gain_n + k, m, gain_n);
     _mm512_mask_storeu_pd(p.gain_t + k, m, gain_t);
-    _mm512_mask_storeu_pd(p.w_n + k, m, w_n);
-    _mm512_mask_storeu_pd(p.w_t + k, m, w_t);
     __m512d dn = zero, dt0 = zero;
     if (p.warm_start) {
       dn = _mm512_loadu_pd(p.dash_n + k);
@@ -213,7 +212,10 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
     const __m512d arm_i = _mm512_loadu_pd(p.arm_i + n), arm_j = _mm512_loadu_pd(p.arm_j + n);
     const __m512d spring_n = _mm512_loadu_pd(p.spring_n + n), spring_t = _mm512_loadu_pd(p.spring_t + n);
     const __m512d gain_n = _mm512_loadu_pd(p.gain_n + n), gain_t = _mm512_loadu_pd(p.gain_t + n);
-    const __m512d w_n = _mm512_loadu_pd(p.w_n + n), w_t = _mm512_loadu_pd(p.w_t + n);
+    // As the spring pass found them (the same bits), not kept a step.
+    const __m512d w_n = _mm512_add_pd(q.im, q.jm);
+    const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(arm_i, arm_i), q.ii)),
+                                      _mm512_mul_pd(_mm512_mul_pd(arm_j, arm_j), q.ji));
     const __m512d dn0 = _mm512_loadu_pd(p.dash_n + n), dt0 = _mm512_loadu_pd(p.dash_t + n);
 
     // relative()

@@ -18,8 +18,10 @@ namespace {
 constexpr std::size_t kPairsParallel = 2000;
 
 ContactFrame frame_of(const ContactSet& s, std::size_t k) { return {s.nx[k], s.ny[k], s.arm_i[k], s.arm_j[k]}; }
-ContactSprings springs_of(const ContactSet& s, std::size_t k) {
-  return {s.spring_n[k], s.spring_t[k], s.gain_n[k], s.gain_t[k], s.w_n[k], s.w_t[k]};
+// A wall contact's springs; its inverse effective masses as wall_geometry() found them.
+ContactSprings wall_springs_of(const ContactSet& s, std::size_t k, const InverseMass& q) {
+  const double w_n = q.mass, w_t = w_n + s.arm_i[k] * s.arm_i[k] * q.inertia;
+  return {s.spring_n[k], s.spring_t[k], s.gain_n[k], s.gain_t[k], w_n, w_t};
 }
 DashpotForces dashpots_of(ContactSet& s, std::size_t k) { return {s.dash_n[k], s.dash_t[k], s.sliding[k]}; }
 
@@ -30,7 +32,6 @@ inline void set_contact(ContactSet& s, std::size_t k, const ContactLaw& law, dou
   s.nx[k] = nx, s.ny[k] = ny, s.delta[k] = delta, s.arm_i[k] = arm_i, s.arm_j[k] = arm_j;
   s.spring_n[k] = springs.spring_n, s.spring_t[k] = springs.spring_t;
   s.gain_n[k] = springs.gain_n, s.gain_t[k] = springs.gain_t;
-  s.w_n[k] = w_n, s.w_t[k] = w_t;
   s.active[k] = 1;
 }
 
@@ -40,7 +41,6 @@ inline void set_apart(ContactSet& s, std::size_t k) {
   s.active[k] = 0;
   s.sliding[k] = 0;
   s.dash_n[k] = s.dash_t[k] = 0.0;
-  s.fn[k] = s.ft[k] = 0.0;
 }
 
 }  // namespace
@@ -289,7 +289,7 @@ void World::solve_dashpots_implicit(bool team) {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
     Velocity wall_velocity = wall_vel_[w.second[k]];
-    return solve_contact(frame_of(w, k), springs_of(w, k), laws_.at(w.law[k]), dashpots_of(w, k),
+    return solve_contact(frame_of(w, k), wall_springs_of(w, k, g.inverse[i]), laws_.at(w.law[k]), dashpots_of(w, k),
                          Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0}, dt);
   };
   int sweep = 0;
@@ -328,7 +328,8 @@ void World::apply_dashpots_explicit(bool team) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   auto visit = [&](ContactSet& s, std::size_t k, Body bi, Body bj, const Velocity& vi, const Velocity& vj) {
-    explicit_dashpots(springs_of(s, k), laws_.at(s.law[k]), relative(frame_of(s, k), vi, vj), dashpots_of(s, k));
+    explicit_dashpots(s.spring_n[k], s.spring_t[k], laws_.at(s.law[k]), relative(frame_of(s, k), vi, vj),
+                      dashpots_of(s, k));
     apply_impulse(frame_of(s, k), bi, bj, dt, s.dash_n[k], s.dash_t[k]);
   };
   auto pair_run = [&](std::size_t begin, std::size_t end) {
@@ -369,9 +370,7 @@ void World::finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, 
   const Relative u_new = relative(f, i_new, j_new), u_old = relative(f, i_old, j_old);
   const double approach = 0.5 * (u_new.approach + u_old.approach);
   const double slide = 0.5 * (u_new.slide + u_old.slide);
-  const double fn = s.spring_n[k] + s.dash_n[k], ft = s.spring_t[k] + s.dash_t[k];
-  s.fn[k] = fn;
-  s.ft[k] = ft;
+  const double ft = s.ft(k);
   e.dissipated_normal += dt * s.dash_n[k] * approach;
   const double xi_old = s.xi[k];
   double xi = xi_old + dt * u_new.slide;
@@ -491,7 +490,7 @@ Vec2 World::wall_contact_point(std::size_t k) const { return point_of(wall_conta
 namespace {
 Vec2 force_on_first(const ContactSet& set, std::size_t k) {
   if (!set.active[k]) return {};
-  const double fn = set.fn[k], ft = set.ft[k], nx = set.nx[k], ny = set.ny[k];
+  const double fn = set.fn(k), ft = set.ft(k), nx = set.nx[k], ny = set.ny[k];
   return {-fn * nx - ft * ny, -fn * ny + ft * nx};
 }
 }  // namespace

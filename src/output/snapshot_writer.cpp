@@ -112,14 +112,14 @@ void write_contacts_csv(const World& world, const std::filesystem::path& path) {
     if (!pairs.active[k]) continue;
     const Vec2 p = world.pair_point(k), f = world.pair_force(k);
     csv.row({std::string("grain"), std::int64_t{g.id[pairs.first[k]]}, std::int64_t{g.id[pairs.second[k]]},
-             p.x, p.y, pairs.nx[k], pairs.ny[k], pairs.fn[k], pairs.ft[k], f.x, f.y});
+             p.x, p.y, pairs.nx[k], pairs.ny[k], pairs.fn(k), pairs.ft(k), f.x, f.y});
   }
   const ContactSet& walls = world.wall_contacts();
   for (std::size_t k = 0; k < walls.size(); ++k) {
     if (!walls.active[k]) continue;
     const Vec2 p = world.wall_contact_point(k), f = world.wall_contact_force(k);
     csv.row({std::string("wall"), std::int64_t{g.id[walls.first[k]]}, std::int64_t{walls.second[k]},
-             p.x, p.y, walls.nx[k], walls.ny[k], walls.fn[k], walls.ft[k], f.x, f.y});
+             p.x, p.y, walls.nx[k], walls.ny[k], walls.fn(k), walls.ft(k), f.x, f.y});
   }
   write_file_atomically(path, csv.text());
 }
@@ -181,8 +181,8 @@ void write_contacts_vtp(const World& world, const std::filesystem::path& path) {
     points.insert(points.end(), {a.x, a.y, 0.0, b.x, b.y, 0.0});
     connectivity.insert(connectivity.end(), {first_point, first_point + 1});
     offsets.push_back(first_point + 2);
-    fn.push_back(pairs.fn[k]);
-    ft.push_back(pairs.ft[k]);
+    fn.push_back(pairs.fn(k));
+    ft.push_back(pairs.ft(k));
     force.insert(force.end(), {f.x, f.y, 0.0});
     magnitude.push_back(length(f));
   }

@@ -27,7 +27,7 @@ Measured pair_impact(double r1, double r2, ContactLaw law, double dt) {
   for (int s = 0; s < 200000; ++s) {
     world.step();
     bool touching = false;
-    for (std::size_t k = 0; k < world.pairs().size(); ++k) touching |= world.pairs().fn[k] > 0.0 && world.pairs().active[k];
+    for (std::size_t k = 0; k < world.pairs().size(); ++k) touching |= world.pairs().fn(k) > 0.0 && world.pairs().active[k];
     if (touching) contact_time += dt;
     const auto& v = world.grains().vel;
     if (!touching && contact_time > 0.0 && v[1].vx - v[0].vx > 0.0) break;
@@ -46,7 +46,7 @@ Measured wall_impact(ContactLaw law, double dt) {
   for (int s = 0; s < 200000; ++s) {
     world.step();
     const bool touching = world.wall_contacts().size() > 0 && world.wall_contacts().active[0] &&
-                          world.wall_contacts().fn[0] > 0.0;
+                          world.wall_contacts().fn(0) > 0.0;
     if (touching) contact_time += dt;
     if (!touching && contact_time > 0.0 && world.grains().vel[0].vy > 0.0) break;
   }

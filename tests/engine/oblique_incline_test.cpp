@@ -24,7 +24,7 @@ TEST(ObliqueImpact, SlidingThroughoutChangesVelocityAndSpinByTheFrictionImpulse)
   bool slid_always = true, touched = false;
   for (int s = 0; s < 100000; ++s) {
     world.step();
-    const bool active = world.wall_contacts().size() && world.wall_contacts().active[0] && world.wall_contacts().fn[0] > 0.0;
+    const bool active = world.wall_contacts().size() && world.wall_contacts().active[0] && world.wall_contacts().fn(0) > 0.0;
     if (active) {
       touched = true;
       slid_always &= world.wall_contacts().sliding[0] != 0;

@@ -191,8 +191,8 @@ TEST(SnapshotWriter, ContactsCsvListsEveryActiveContact) {
     expect_same(parse_double(c[4]), p.y, "y");
     expect_same(parse_double(c[5]), set->nx[k], "nx");
     expect_same(parse_double(c[6]), set->ny[k], "ny");
-    expect_same(parse_double(c[7]), set->fn[k], "fn");
-    expect_same(parse_double(c[8]), set->ft[k], "ft");
+    expect_same(parse_double(c[7]), set->fn(k), "fn");
+    expect_same(parse_double(c[8]), set->ft(k), "ft");
     expect_same(parse_double(c[9]), f.x, "fx");
     expect_same(parse_double(c[10]), f.y, "fy");
     // n points from i to j, the force is on i: the contact pushes i away from j.
