@@ -6,7 +6,9 @@
 #include <immintrin.h>
 
 // GCC 12's own AVX-512 headers trip its -Wmaybe-uninitialized (their _mm512_undefined_* inputs).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <cstring>
 
