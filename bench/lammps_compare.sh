@@ -14,7 +14,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
 peer="${SHEARBOX_LAMMPS_PEER:-$root/../shared/peer/lammps}"
-shearbox="$root/build/bench/shearbox"
+shearbox="$root/build/release/shearbox"
 repeat=1
 threads=0
 while [[ $# -gt 0 ]]; do

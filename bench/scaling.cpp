@@ -3,7 +3,7 @@
 // lattice of touching disks, in a box as wide as N needs (a 1 000 000-grain bed is 16.7 m wide).
 // The bed first presses together under gravity for `warmup` steps; the next `steps` are timed.
 // Run one N per process, so that the peak resident memory is that of that bed alone:
-//   build/bench/bench/scaling N [steps=200] [warmup=100]
+//   build/release/bench/scaling N [steps=200] [warmup=100]
 // prints one line: grains, steps, seconds, particle-steps/s, ns per grain-step, peak bytes per
 // grain, sweeps per step, candidates per grain, threads. bench/scaling.sh runs the table.
 #include <sys/resource.h>

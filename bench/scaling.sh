@@ -5,7 +5,7 @@
 #   bench/scaling.sh [--repeat N] [--threads T] [--scaling BINARY]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-binary="$here/../build/bench/bench/scaling"
+binary="$here/../build/release/bench/scaling"
 repeat=2
 threads=""
 while [[ $# -gt 0 ]]; do

@@ -5,7 +5,7 @@
 #   bench/threads_identical.sh [SHEARBOX_BINARY]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-shearbox="${1:-$here/../build/bench/shearbox}"
+shearbox="${1:-$here/../build/release/shearbox}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for t in 1 2; do
