@@ -1,0 +1,80 @@
+// The visiting order the solver relies on (engine/contacts.hpp, Colouring): every candidate in
+// exactly one colour, no grain twice in a colour (pairs and wall contacts together), the colours
+// of each region touching only that region's grains, and the pairs stored colour by colour.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "paper_constants.hpp"
+#include "scene/generators.hpp"
+
+namespace shearbox::test {
+namespace {
+
+World settled_bed() {
+  Walls walls{Wall{.name = "floor", .a = {0, 0}, .b = {0.03, 0}, .material = 1},
+              Wall{.name = "left", .a = {0, 0}, .b = {0, 0.05}, .material = 1},
+              Wall{.name = "right", .a = {0.03, 0}, .b = {0.03, 0.05}, .material = 1}};
+  Grains g;
+  Random rng(11);
+  add_random_grains(g, walls, {0, 0, 0.03, 0.05}, 900, {kRadius, 0.1}, kDensity, 0, rng);
+  WorldSettings s = settings(1e-4, {0.0, -9.81});
+  s.integrator = IntegratorSettings{};
+  World w(std::move(g), std::move(walls), paper_laws(), s);
+  w.run(800);  // several rebuilds, with reorderings of the grains
+  return w;
+}
+
+TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
+  const World w = settled_bed();
+  ASSERT_GT(w.neighbor_list().rebuilds(), 3u);
+  const Colouring& c = w.colouring();
+  const ContactSet& pairs = w.pairs();
+  const ContactSet& walls = w.wall_contacts();
+  const std::size_t n = w.grains().size(), half = n / 2;
+  ASSERT_GT(c.colours(), 2u);
+  // The pair ranges tile the stored pairs; the wall order is a permutation of the wall contacts.
+  EXPECT_EQ(c.pair_offsets.front(), 0u);
+  EXPECT_EQ(c.pair_offsets.back(), pairs.size());
+  EXPECT_TRUE(std::is_sorted(c.pair_offsets.begin(), c.pair_offsets.end()));
+  std::vector<std::uint32_t> order = c.wall_order;
+  std::sort(order.begin(), order.end());
+  for (std::size_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
+  EXPECT_EQ(c.wall_offsets.back(), walls.size());
+  // Groups cover the colours in order: region 0, region 1, the pairs joining them.
+  EXPECT_EQ(c.group_begin[0], 0u);
+  EXPECT_EQ(c.group_begin[Colouring::kGroups], c.colours());
+  std::size_t joining = 0;
+  for (unsigned group = 0; group < Colouring::kGroups; ++group) {
+    for (std::uint32_t colour = c.group_begin[group]; colour < c.group_begin[group + 1]; ++colour) {
+      std::vector<int> seen(n, 0);
+      for (std::uint32_t k = c.pair_offsets[colour]; k < c.pair_offsets[colour + 1]; ++k) {
+        const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+        ASSERT_LT(i, j);
+        ++seen[i], ++seen[j];
+        if (group < 2) {
+          EXPECT_EQ(i >= half, group == 1) << "pair " << k << " of colour " << colour;
+          EXPECT_EQ(j >= half, group == 1) << "pair " << k << " of colour " << colour;
+        } else {
+          EXPECT_TRUE(i < half && j >= half) << "joining pair " << k;
+          ++joining;
+        }
+      }
+      for (std::uint32_t m = c.wall_offsets[colour]; m < c.wall_offsets[colour + 1]; ++m) {
+        const std::uint32_t i = walls.first[c.wall_order[m]];
+        ++seen[i];
+        EXPECT_LT(group, 2u);
+        EXPECT_EQ(i >= half, group == 1);
+      }
+      for (std::size_t i = 0; i < n; ++i) ASSERT_LE(seen[i], 1) << "grain " << i << " twice in colour " << colour;
+    }
+  }
+  // After the spatial reordering the two halves of the indices are two halves of the bed: few
+  // pairs join them.
+  EXPECT_GT(joining, 0u);
+  EXPECT_LT(joining, pairs.size() / 10);
+}
+
+}  // namespace
+}  // namespace shearbox::test
