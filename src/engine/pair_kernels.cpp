@@ -22,7 +22,7 @@ void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) 
     const double d = std::sqrt(dx * dx + dy * dy);
     const double ri = p.radius[i], rj = p.radius[j];
     const double delta = ri + rj - d;
-    if (delta <= 0.0) {  // apart: its stretch stays until finish_contacts books it as lost
+    if (delta <= 0.0) {  // apart: its stretch stays until finish_contact() books it as lost
       p.active[k] = p.sliding[k] = 0;
       p.dash_n[k] = p.dash_t[k] = 0.0;
       continue;

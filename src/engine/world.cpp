@@ -35,7 +35,7 @@ inline void set_contact(ContactSet& s, std::size_t k, const ContactLaw& law, dou
   s.active[k] = 1;
 }
 
-// Candidate k is not touching this step. Its tangential stretch stays until finish_contacts()
+// Candidate k is not touching this step. Its tangential stretch stays until finish_contact()
 // books the spring energy it held as lost and forgets it.
 inline void set_apart(ContactSet& s, std::size_t k) {
   s.active[k] = 0;
