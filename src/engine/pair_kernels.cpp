@@ -5,13 +5,12 @@
 namespace shearbox {
 
 PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, double dt, bool warm_start) {
-  return {s.first.data(),    s.second.data(),   s.nx.data(),     s.ny.data(),          s.arm_i.data(),
-          s.arm_j.data(),    s.delta.data(),    s.spring_n.data(), s.spring_t.data(),  s.gain_n.data(),
-          s.gain_t.data(),   s.dash_n.data(),      s.dash_t.data(),
-          s.xi.data(),     s.law.data(),         s.active.data(),
-          s.sliding.data(),  g.pos.data(),      g.vel.data(),    g.radius.data(),      g.inverse.data(),
-          g.material.data(), laws.data(), static_cast<std::uint32_t>(laws.materials()), dt,
-          warm_start};
+  return {s.first.data(),    s.second.data(),   s.nx.data(),       s.ny.data(),         s.arm_i.data(),
+          s.arm_j.data(),    s.delta.data(),    s.spring_n.data(), s.spring_t.data(),   s.gain_n.data(),
+          s.gain_t.data(),   s.dash_n.data(),   s.dash_t.data(),   s.xi.data(),         s.law.data(),
+          s.active.data(),   s.sliding.data(),  g.pos.data(),      g.vel.data(),        g.radius.data(),
+          g.inverse.data(),  g.material.data(), laws.data(),       static_cast<std::uint32_t>(laws.materials()),
+          dt,                warm_start};
 }
 
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
@@ -29,15 +28,16 @@ void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) 
     }
     const double nx = d > 0.0 ? dx / d : 1.0, ny = d > 0.0 ? dy / d : 0.0;
     const double arm_i = ri - 0.5 * delta, arm_j = rj - 0.5 * delta;
-    const double w_n = p.inverse[i].mass + p.inverse[j].mass;
-    const double w_t = w_n + arm_i * arm_i * p.inverse[i].inertia + arm_j * arm_j * p.inverse[j].inertia;
+    const InverseMass qi = p.inverse[i], qj = p.inverse[j];
+    const double w_n = qi.mass + qj.mass;
+    const double w_t = w_n + arm_i * arm_i * qi.inertia + arm_j * arm_j * qj.inertia;
     const ContactSprings s = springs_at(p.laws[p.law[k]], delta, p.xi[k], w_n, w_t, p.dt);
     p.nx[k] = nx, p.ny[k] = ny, p.delta[k] = delta, p.arm_i[k] = arm_i, p.arm_j[k] = arm_j;
     p.spring_n[k] = s.spring_n, p.spring_t[k] = s.spring_t, p.gain_n[k] = s.gain_n, p.gain_t[k] = s.gain_t;
     p.active[k] = 1;
     if (!p.warm_start) p.dash_n[k] = p.dash_t[k] = 0.0;
-    apply_impulse({nx, ny, arm_i, arm_j}, Body{&p.vel[i], p.inverse[i].mass, p.inverse[i].inertia}, Body{&p.vel[j], p.inverse[j].mass, p.inverse[j].inertia},
-                  p.dt, s.spring_n + p.dash_n[k], s.spring_t + p.dash_t[k]);
+    apply_impulse({nx, ny, arm_i, arm_j}, Body{&p.vel[i], qi.mass, qi.inertia}, Body{&p.vel[j], qj.mass, qj.inertia}, p.dt,
+                  s.spring_n + p.dash_n[k], s.spring_t + p.dash_t[k]);
   }
 }
 

@@ -24,6 +24,7 @@ ContactSprings wall_springs_of(const ContactSet& s, std::size_t k, const Inverse
   return {s.spring_n[k], s.spring_t[k], s.gain_n[k], s.gain_t[k], w_n, w_t};
 }
 DashpotForces dashpots_of(ContactSet& s, std::size_t k) { return {s.dash_n[k], s.dash_t[k], s.sliding[k]}; }
+Body grain_body(Grains& g, std::uint32_t i) { return {&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}; }
 
 // Fills the geometry and springs of contact k, found at overlap `delta` along unit normal n.
 inline void set_contact(ContactSet& s, std::size_t k, const ContactLaw& law, double nx, double ny, double delta,
@@ -267,8 +268,8 @@ void World::apply_springs(bool team) {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
     Velocity wall_velocity = wall_vel_[w.second[k]];  // immovable: inverse mass 0
-    apply_impulse(frame_of(w, k), Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0},
-                  dt, w.spring_n[k] + w.dash_n[k], w.spring_t[k] + w.dash_t[k]);
+    apply_impulse(frame_of(w, k), grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt, w.spring_n[k] + w.dash_n[k],
+                  w.spring_t[k] + w.dash_t[k]);
     return 0.0;
   };
   in_colour_order(pair_run, wall_visit, team);
@@ -290,7 +291,7 @@ void World::solve_dashpots_implicit(bool team) {
     const std::uint32_t i = w.first[k];
     Velocity wall_velocity = wall_vel_[w.second[k]];
     return solve_contact(frame_of(w, k), wall_springs_of(w, k, g.inverse[i]), laws_.at(w.law[k]), dashpots_of(w, k),
-                         Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0}, dt);
+                         grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt);
   };
   int sweep = 0;
   double residual = 0.0;
@@ -336,8 +337,7 @@ void World::apply_dashpots_explicit(bool team) {
     for (std::size_t k = begin; k < end; ++k) {
       if (!pairs_.active[k]) continue;
       const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-      visit(pairs_, k, Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia},
-            Body{&g.vel[j], g.inverse[j].mass, g.inverse[j].inertia}, vel_old_[i], vel_old_[j]);
+      visit(pairs_, k, grain_body(g, i), grain_body(g, j), vel_old_[i], vel_old_[j]);
     }
     return 0.0;
   };
@@ -345,8 +345,7 @@ void World::apply_dashpots_explicit(bool team) {
     if (!wall_contacts_.active[k]) return 0.0;
     const std::uint32_t i = wall_contacts_.first[k];
     Velocity wall_velocity = wall_vel_[wall_contacts_.second[k]];
-    visit(wall_contacts_, k, Body{&g.vel[i], g.inverse[i].mass, g.inverse[i].inertia}, Body{&wall_velocity, 0.0, 0.0},
-          vel_old_[i], wall_velocity);
+    visit(wall_contacts_, k, grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, vel_old_[i], wall_velocity);
     return 0.0;
   };
   in_colour_order(pair_run, wall_visit, team);
