@@ -62,40 +62,54 @@ Grid build_grid(const Grains& g, double cell) {
   return grid;
 }
 
-// History of one candidate, keyed by (first, second), to carry over to the new list.
+// History of the candidates that carry any (in contact, or a stretch kept), to carry over to the
+// new list: grouped by first index (a counting sort: the pairs are stored in colour order, and a
+// reordering of the grains changes every index), each with its second index.
 struct History {
-  std::uint64_t key;
+  std::uint32_t second;
   double xi, dash_n, dash_t;
 };
+struct HistoryIndex {
+  std::vector<std::uint32_t> start;  // first index i holds items[start[i]..start[i+1])
+  std::vector<History> items;
+};
 
-std::vector<History> collect_history(const ContactSet& set, const std::vector<std::uint32_t>* new_index,
-                                     bool second_is_grain) {
-  std::vector<History> h;
-  h.reserve(set.size());
-  for (std::size_t k = 0; k < set.size(); ++k) {
-    if (!set.active[k] && set.xi[k] == 0.0) continue;
+HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const std::vector<std::uint32_t>* new_index,
+                             bool second_is_grain) {
+  auto keyed = [&](std::size_t k) {
     std::uint32_t a = set.first[k], b = set.second[k];
     if (new_index) {
       a = (*new_index)[a];
       if (second_is_grain) b = (*new_index)[b];
     }
     if (second_is_grain && a > b) std::swap(a, b);
-    h.push_back({(std::uint64_t(a) << 32) | b, set.xi[k], set.dash_n[k], set.dash_t[k]});
+    return std::pair{a, b};
+  };
+  auto carries = [&](std::size_t k) { return set.active[k] || set.xi[k] != 0.0; };
+  HistoryIndex h;
+  h.start.assign(grains + 1, 0);
+  for (std::size_t k = 0; k < set.size(); ++k)
+    if (carries(k)) ++h.start[keyed(k).first + 1];
+  std::partial_sum(h.start.begin(), h.start.end(), h.start.begin());
+  h.items.resize(h.start.back());
+  std::vector<std::uint32_t> fill(h.start.begin(), h.start.end() - 1);
+  for (std::size_t k = 0; k < set.size(); ++k) {
+    if (!carries(k)) continue;
+    const auto [a, b] = keyed(k);
+    h.items[fill[a]++] = {b, set.xi[k], set.dash_n[k], set.dash_t[k]};
   }
-  // Pairs are stored in colour order, and a reordering of the grains changes every key.
-  std::sort(h.begin(), h.end(), [](const History& p, const History& q) { return p.key < q.key; });
   return h;
 }
 
-void apply_history(ContactSet& set, const std::vector<History>& h) {
-  std::size_t m = 0;
+void apply_history(ContactSet& set, const HistoryIndex& h) {
   for (std::size_t k = 0; k < set.size(); ++k) {
-    const std::uint64_t key = (std::uint64_t(set.first[k]) << 32) | set.second[k];
-    while (m < h.size() && h[m].key < key) ++m;
-    if (m < h.size() && h[m].key == key) {
-      set.xi[k] = h[m].xi;
-      set.dash_n[k] = h[m].dash_n;
-      set.dash_t[k] = h[m].dash_t;
+    const std::uint32_t i = set.first[k], j = set.second[k];
+    for (std::uint32_t m = h.start[i]; m < h.start[i + 1]; ++m) {
+      if (h.items[m].second != j) continue;
+      set.xi[k] = h.items[m].xi;
+      set.dash_n[k] = h.items[m].dash_n;
+      set.dash_t[k] = h.items[m].dash_t;
+      break;
     }
   }
 }
@@ -154,8 +168,8 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
     reordered = true;
   }
   const std::vector<std::uint32_t>* remap = reordered ? &new_index : nullptr;
-  const std::vector<History> pair_history = collect_history(pairs, remap, true);
-  const std::vector<History> wall_history = collect_history(wall_contacts, remap, false);
+  const HistoryIndex pair_history = collect_history(pairs, n, remap, true);
+  const HistoryIndex wall_history = collect_history(wall_contacts, n, remap, false);
 
   // Grain pairs: each grain lists its partners of higher index, ascending.
   auto pairs_of = [&](std::size_t i, auto&& take) {
