@@ -120,7 +120,9 @@ void apply_history(ContactSet& set, const HistoryIndex& h) {
 template <class Count, class Fill>
 void build_set(ContactSet& set, std::size_t n, std::vector<std::uint32_t>& offset, Count&& count, Fill&& fill) {
   offset.assign(n + 1, 0);
-  parallel_for(n, [&](std::size_t i) { offset[i + 1] = count(i); });
+  // A grain's search visits nine cells: worth two threads from a small bed on.
+  constexpr std::size_t kGrainsParallel = 1000;
+  parallel_for(n, [&](std::size_t i) { offset[i + 1] = count(i); }, kGrainsParallel);
   std::partial_sum(offset.begin(), offset.end(), offset.begin());
   set.reset(offset.back());
   parallel_for(n, [&](std::size_t i) {
@@ -128,7 +130,7 @@ void build_set(ContactSet& set, std::size_t n, std::vector<std::uint32_t>& offse
     fill(i, out);
     std::sort(out, set.second.data() + offset[i + 1]);
     std::fill(set.first.begin() + offset[i], set.first.begin() + offset[i + 1], static_cast<std::uint32_t>(i));
-  });
+  }, kGrainsParallel);
 }
 
 }  // namespace

@@ -10,9 +10,10 @@ namespace shearbox {
 inline constexpr std::size_t kParallelThreshold = 20000;
 inline constexpr std::size_t kReductionBlock = 4096;
 
+// `threshold`: the loop forks from this many items (lower for heavy bodies).
 template <class Body>
-void parallel_for(std::size_t n, Body&& body) {
-  if (n < kParallelThreshold) {
+void parallel_for(std::size_t n, Body&& body, std::size_t threshold = kParallelThreshold) {
+  if (n < threshold) {
     for (std::size_t k = 0; k < n; ++k) body(k);
     return;
   }
