@@ -60,6 +60,13 @@ std::pair<std::size_t, std::size_t> World::region_grains(int r) const {
   const std::size_t half = grains_.size() / 2;
   return r == 0 ? std::pair{std::size_t{0}, half} : std::pair{half, grains_.size()};
 }
+// The wall contacts of region r (the list is sorted by grain).
+std::pair<std::size_t, std::size_t> World::region_walls(int r) const {
+  const std::size_t half = grains_.size() / 2;
+  const auto split = std::size_t(std::lower_bound(wall_contacts_.first.begin(), wall_contacts_.first.end(), half) -
+                                 wall_contacts_.first.begin());
+  return r == 0 ? std::pair{std::size_t{0}, split} : std::pair{split, wall_contacts_.size()};
+}
 // The pairs of group g: regions 0 and 1, then those joining them.
 std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
   return {colouring_.pair_offsets[colouring_.group_begin[g]], colouring_.pair_offsets[colouring_.group_begin[g + 1]]};
@@ -94,11 +101,11 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
 }
 
 // One step (see world.hpp). With two threads or more and a bed large enough to pay for it, the
-// whole step is one parallel region in which threads 0 and 1 own the two regions of grains and
-// their pairs through every pass, so that a region's data stay in its core's cache; the few
-// serial pieces (walls, the pairs joining the regions) fall to thread 0 between barriers. Every
-// sum is taken region by region and added in a fixed order: the result does not depend on the
-// number of threads.
+// whole step is one parallel region in which threads 0 and 1 own the two regions of grains, their
+// pairs and their wall contacts through every pass, so that a region's data stay in its core's
+// cache; the pairs joining the regions fall to thread 0 between barriers. Every sum is taken
+// region by region and added in a fixed order: the result does not depend on the number of
+// threads.
 void World::step() {
   if (force_rebuild_ || neighbors_.stale(grains_, walls_)) {
     neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_);
@@ -108,6 +115,8 @@ void World::step() {
   wall_vel_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
   step_sums_ = {};
+  wall_at_end_.assign(wall_contacts_.size(), 0);
+  for (auto& part : wall_loads_) part.assign(walls_.size(), WallLoad{});
   if (threaded()) {
     step_largest_.assign(4, 0.0);
 #pragma omp parallel num_threads(2)
@@ -116,6 +125,10 @@ void World::step() {
     step_passes(false);
   }
   for (const EnergyLedger& part : step_sums_) ledger_ += part;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    walls_[w].force = wall_loads_[0][w].force + wall_loads_[1][w].force;
+    walls_[w].torque = wall_loads_[0][w].torque + wall_loads_[1][w].torque;
+  }
   for (Wall& w : walls_) {
     const Vec2 step = settings_.dt * w.velocity;
     w.a = w.a + step;
@@ -142,9 +155,12 @@ void World::step_passes(bool team) {
       f(t);
     }
   };
-  each_region([&](int r) { start_step(r); });
-  if (t == 0) wall_geometry();
-  barrier();
+  // A region's springs need only its own gravity and wall contacts: no barrier before them (the
+  // joining pairs wait for both regions inside apply_springs).
+  each_region([&](int r) {
+    start_step(r);
+    wall_geometry(r);
+  });
   apply_springs(team);
   barrier();
   if (settings_.integrator.scheme == Scheme::implicit_dashpots) {
@@ -153,10 +169,14 @@ void World::step_passes(bool team) {
     apply_dashpots_explicit(team);
     barrier();
   }
-  each_region([&](int r) { step_sums_[std::size_t(r)] = finish_pairs(r); });
-  if (t == 0) step_sums_[2] = finish_pairs(2), step_sums_[3] = finish_walls();
-  barrier();
-  each_region([&](int r) { drift(r); });
+  // Finishing reads velocities and the region's own positions; drift writes positions: each
+  // thread drifts its region as soon as it has finished it.
+  each_region([&](int r) {
+    step_sums_[std::size_t(r)] = finish_pairs(r);
+    finish_walls(r);
+    if (r == 0) step_sums_[2] = finish_pairs(2);
+    drift(r);
+  });
 }
 
 // v_n is kept for the energy bookkeeping; gravity acts first.
@@ -171,13 +191,13 @@ void World::start_step(int region) {
   }
 }
 
-// Wall contacts, grain by grain (the list is sorted by grain): few, and serial, because a joint
-// of two walls is decided over all the walls a grain touches.
-void World::wall_geometry() {
+// The wall contacts of a region, grain by grain (a joint of two walls is decided over all the
+// walls a grain touches).
+void World::wall_geometry(int region) {
   const double dt = settings_.dt;
-  wall_at_end_.assign(wall_contacts_.size(), 0);
   ContactSet& s = wall_contacts_;
-  for (std::size_t k = 0; k < s.size(); ++k) {
+  const auto [begin, end] = region_walls(region);
+  for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = s.first[k];
     const Wall& wall = walls_[s.second[k]];
     s.law[k] = static_cast<std::uint32_t>(laws_.index(grains_.material[i], wall.material));
@@ -207,17 +227,16 @@ void World::wall_geometry() {
       s.dash_n[k] = s.dash_t[k] = 0.0;
     wall_at_end_[k] = q.at_end;
   }
-  ledger_.lost_at_opening += drop_duplicate_wall_ends();
+  step_sums_[3 + std::size_t(region)].lost_at_opening += drop_duplicate_wall_ends(begin, end);
 }
 
 // Where segments meet (a box corner, a lip on a wall, two boxes' walls in line), a grain near the
 // joint would touch a rounded end as well as the neighbouring segment and feel the wall twice.
 // An end contact counts only if no other wall the grain touches already covers that point.
-double World::drop_duplicate_wall_ends() {
+double World::drop_duplicate_wall_ends(std::size_t from, std::size_t m) {
   double lost = 0.0;
   ContactSet& s = wall_contacts_;
-  const std::size_t m = s.size();
-  std::size_t begin = 0;
+  std::size_t begin = from;
   while (begin < m) {
     std::size_t end = begin + 1;
     while (end < m && s.first[end] == s.first[begin]) ++end;
@@ -396,25 +415,24 @@ EnergyLedger World::finish_pairs(int group) {
   return e;
 }
 
-EnergyLedger World::finish_walls() {
+// A region's wall contacts: their energy terms into the region's part of the step's sums, the
+// force and torque they put on each wall into the region's part of the walls' loads.
+void World::finish_walls(int region) {
   const double dt = settings_.dt;
-  EnergyLedger e;
-  for (Wall& w : walls_) {
-    w.force = {};
-    w.torque = 0.0;
-  }
-  for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
-    const std::uint32_t i = wall_contacts_.first[k];
-    Wall& wall = walls_[wall_contacts_.second[k]];
+  EnergyLedger& e = step_sums_[3 + std::size_t(region)];
+  std::vector<WallLoad>& loads = wall_loads_[std::size_t(region)];
+  const auto [begin, end] = region_walls(region);
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t i = wall_contacts_.first[k], w = wall_contacts_.second[k];
+    const Wall& wall = walls_[w];
     const Velocity vw{wall.velocity.x, wall.velocity.y, 0.0};
     finish_contact(wall_contacts_, k, grains_.vel[i], vel_old_[i], vw, vw, e);
     if (!wall_contacts_.active[k]) continue;
     const Vec2 f = wall_contact_force(k);  // on the grain
     e.wall_work += dt * dot(f, wall.velocity);
-    wall.force = wall.force - f;
-    wall.torque += cross(wall_contact_point(k) - wall.a, Vec2{-f.x, -f.y});
+    loads[w].force = loads[w].force - f;
+    loads[w].torque += cross(wall_contact_point(k) - wall.a, Vec2{-f.x, -f.y});
   }
-  return e;
 }
 
 void World::drift(int region) {

@@ -105,20 +105,21 @@ class World {
 
   void step_passes(bool team);
   void start_step(int region);
-  void wall_geometry();
-  double drop_duplicate_wall_ends();
+  void wall_geometry(int region);
+  double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);
   void apply_springs(bool team);
   void solve_dashpots_implicit(bool team);
   void apply_dashpots_explicit(bool team);
   void finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, const Velocity& i_old,
                       const Velocity& j_new, const Velocity& j_old, EnergyLedger& e);
   EnergyLedger finish_pairs(int group);
-  EnergyLedger finish_walls();
+  void finish_walls(int region);
   void drift(int region);
   template <class PairRun, class WallVisit>
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   std::pair<std::size_t, std::size_t> region_grains(int region) const;
   std::pair<std::size_t, std::size_t> group_pairs(int group) const;
+  std::pair<std::size_t, std::size_t> region_walls(int region) const;
   bool threaded() const;
 
   Grains grains_;
@@ -131,7 +132,14 @@ class World {
   Colouring colouring_;
   std::vector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
   std::vector<Velocity> wall_vel_;         // wall velocities as bodies of zero inverse mass
-  std::array<EnergyLedger, 4> step_sums_;  // this step's energy terms: regions 0, 1, joining pairs, walls
+  // This step's energy terms: pairs of regions 0 and 1, joining pairs, wall contacts of regions 0
+  // and 1; and the loads each region's wall contacts put on the walls (summed after the step).
+  std::array<EnergyLedger, 5> step_sums_;
+  struct WallLoad {
+    Vec2 force;
+    double torque = 0.0;
+  };
+  std::array<std::vector<WallLoad>, 2> wall_loads_;
   std::vector<double> step_largest_;       // the sweeps' largest changes per thread, by sweep parity
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   EnergyLedger ledger_;
