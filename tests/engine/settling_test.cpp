@@ -99,11 +99,16 @@ TEST(Settling, PaperStepAndConvergedStepAgreeOnPackingAndContacts) {
   EXPECT_NEAR(z_coarse, z_fine, 0.03 * z_fine);
 }
 
-std::vector<Position> run_threads(int threads) {
+std::vector<Position> run_threads(int threads, Scheme scheme = Scheme::implicit_dashpots) {
   omp_set_num_threads(threads);
-  // Large enough that the parallel loops are taken (kParallelThreshold items).
-  World w = random_bed(12000, 0.2, 0.12, 1e-4, 3);
+  // Large enough that the parallel loops are taken (kParallelThreshold items). The explicit
+  // scheme needs a step within its damping limit.
+  World w = random_bed(12000, 0.2, 0.12, scheme == Scheme::explicit_euler ? 2e-5 : 1e-4, 3);
+  IntegratorSettings s = w.settings().integrator;
+  s.scheme = scheme;
+  w.set_integrator(s);
   w.run(300);
+  EXPECT_GT(w.pairs().size(), 2000u);  // the contact passes are shared by two threads from 2 000 (world.cpp)
   omp_set_num_threads(omp_get_num_procs());
   std::vector<Position> out(w.grains().size());
   for (std::size_t i = 0; i < w.grains().size(); ++i) out[w.grains().id[i]] = w.grains().pos[i];
@@ -114,6 +119,12 @@ TEST(Determinism, SameRunGivesBitIdenticalResultsOnOneAndTwoThreads) {
   const std::vector<Position> one = run_threads(1), again = run_threads(1), two = run_threads(2);
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(0, std::memcmp(one.data(), again.data(), one.size() * sizeof(Position)));
+  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Position)));
+}
+
+TEST(Determinism, ExplicitSchemeGivesBitIdenticalResultsOnOneAndTwoThreads) {
+  const std::vector<Position> one = run_threads(1, Scheme::explicit_euler), two = run_threads(2, Scheme::explicit_euler);
+  ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Position)));
 }
 
