@@ -23,7 +23,6 @@ struct ContactSet {
   std::vector<double> nx, ny;         // unit normal from the first body (grain i) to the second
   std::vector<double> arm_i;          // distance from i's centre to the contact point, m
   std::vector<double> arm_j;          // same for grain j (0 for a wall)
-  std::vector<double> delta;          // overlap, m (> 0 while in contact)
   std::vector<double> spring_n;       // kn*delta, N/m: repulsive normal spring force
   std::vector<double> spring_t;       // -ks*xi, N/m: tangential spring force on i along t
   std::vector<double> gain_n;         // 1/(1 + dt*eta_n*W_n): the pair's implicit normal response
@@ -38,6 +37,8 @@ struct ContactSet {
   // N/m, >= 0 (never attractive), and the total tangential force on i along t, N/m.
   double fn(std::size_t k) const { return active[k] ? spring_n[k] + dash_n[k] : 0.0; }
   double ft(std::size_t k) const { return active[k] ? spring_t[k] + dash_t[k] : 0.0; }
+  // Overlap of this step, m, from the first body's radius r_i: the arm is r_i - delta/2.
+  double overlap(std::size_t k, double r_i) const { return 2.0 * (r_i - arm_i[k]); }
 
   // Calls f on every array, so that resizing, reordering and checkpoints cannot miss one.
   template <class F>
@@ -52,7 +53,7 @@ struct ContactSet {
   // Every array but the candidate's identity (first, second).
   template <class F>
   void for_each_state_array(F&& f) {
-    f(xi), f(dash_n), f(dash_t), f(nx), f(ny), f(arm_i), f(arm_j), f(delta), f(spring_n), f(spring_t);
+    f(xi), f(dash_n), f(dash_t), f(nx), f(ny), f(arm_i), f(arm_j), f(spring_n), f(spring_t);
     f(gain_n), f(gain_t), f(law), f(active), f(sliding);
   }
 

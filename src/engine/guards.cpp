@@ -61,7 +61,7 @@ std::optional<GuardViolation> check_guards(const World& world, const GuardSettin
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (!pairs.active[k]) continue;
     const std::uint32_t i = pairs.first[k], j = pairs.second[k];
-    const double fraction = pairs.delta[k] / std::min(g.radius[i], g.radius[j]);
+    const double fraction = pairs.overlap(k, g.radius[i]) / std::min(g.radius[i], g.radius[j]);
     if (fraction > s.max_overlap_fraction) {
       v.grain_ids.push_back(g.id[i]);
       v.grain_ids.push_back(g.id[j]);
@@ -72,7 +72,7 @@ std::optional<GuardViolation> check_guards(const World& world, const GuardSettin
   for (std::size_t k = 0; k < walls.size(); ++k) {
     if (!walls.active[k]) continue;
     const std::uint32_t i = walls.first[k];
-    const double fraction = walls.delta[k] / g.radius[i];
+    const double fraction = walls.overlap(k, g.radius[i]) / g.radius[i];
     if (fraction > s.max_overlap_fraction) {
       v.grain_ids.push_back(g.id[i]);
       worst = std::max(worst, fraction);

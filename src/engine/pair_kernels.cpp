@@ -5,12 +5,11 @@
 namespace shearbox {
 
 PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, double dt, bool warm_start) {
-  return {s.first.data(),    s.second.data(),   s.nx.data(),       s.ny.data(),         s.arm_i.data(),
-          s.arm_j.data(),    s.delta.data(),    s.spring_n.data(), s.spring_t.data(),   s.gain_n.data(),
-          s.gain_t.data(),   s.dash_n.data(),   s.dash_t.data(),   s.xi.data(),         s.law.data(),
-          s.active.data(),   s.sliding.data(),  g.pos.data(),      g.vel.data(),        g.radius.data(),
-          g.inverse.data(),  g.material.data(), laws.data(),       static_cast<std::uint32_t>(laws.materials()),
-          dt,                warm_start};
+  return {s.first.data(),    s.second.data(),   s.nx.data(),       s.ny.data(),       s.arm_i.data(),
+          s.arm_j.data(),    s.spring_n.data(), s.spring_t.data(), s.gain_n.data(),   s.gain_t.data(),
+          s.dash_n.data(),   s.dash_t.data(),   s.xi.data(),       s.law.data(),      s.active.data(),
+          s.sliding.data(),  g.pos.data(),      g.vel.data(),      g.radius.data(),   g.inverse.data(),
+          g.material.data(), laws.data(),       static_cast<std::uint32_t>(laws.materials()), dt, warm_start};
 }
 
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
@@ -32,7 +31,7 @@ void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) 
     const double w_n = qi.mass + qj.mass;
     const double w_t = w_n + arm_i * arm_i * qi.inertia + arm_j * arm_j * qj.inertia;
     const ContactSprings s = springs_at(p.laws[p.law[k]], delta, p.xi[k], w_n, w_t, p.dt);
-    p.nx[k] = nx, p.ny[k] = ny, p.delta[k] = delta, p.arm_i[k] = arm_i, p.arm_j[k] = arm_j;
+    p.nx[k] = nx, p.ny[k] = ny, p.arm_i[k] = arm_i, p.arm_j[k] = arm_j;
     p.spring_n[k] = s.spring_n, p.spring_t[k] = s.spring_t, p.gain_n[k] = s.gain_n, p.gain_t[k] = s.gain_t;
     p.active[k] = 1;
     if (!p.warm_start) p.dash_n[k] = p.dash_t[k] = 0.0;

@@ -18,7 +18,7 @@ namespace shearbox {
 struct PairView {
   const std::uint32_t* i;
   const std::uint32_t* j;
-  double *nx, *ny, *arm_i, *arm_j, *delta;
+  double *nx, *ny, *arm_i, *arm_j;
   double *spring_n, *spring_t, *gain_n, *gain_t;
   double* dash_n;
   double* dash_t;

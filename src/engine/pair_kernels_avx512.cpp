@@ -177,7 +177,6 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
     const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, c.eta_s), w_t)));
     _mm512_mask_storeu_pd(p.nx + k, m, nx);
     _mm512_mask_storeu_pd(p.ny + k, m, ny);
-    _mm512_mask_storeu_pd(p.delta + k, m, delta);
     _mm512_mask_storeu_pd(p.arm_i + k, m, arm_i);
     _mm512_mask_storeu_pd(p.arm_j + k, m, arm_j);
     _mm512_mask_storeu_pd(p.spring_n + k, m, spring_n);

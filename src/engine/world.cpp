@@ -30,7 +30,7 @@ Body grain_body(Grains& g, std::uint32_t i) { return {&g.vel[i], g.inverse[i].ma
 inline void set_contact(ContactSet& s, std::size_t k, const ContactLaw& law, double nx, double ny, double delta,
                         double arm_i, double arm_j, double w_n, double w_t, double dt) {
   const ContactSprings springs = springs_at(law, delta, s.xi[k], w_n, w_t, dt);
-  s.nx[k] = nx, s.ny[k] = ny, s.delta[k] = delta, s.arm_i[k] = arm_i, s.arm_j[k] = arm_j;
+  s.nx[k] = nx, s.ny[k] = ny, s.arm_i[k] = arm_i, s.arm_j[k] = arm_j;
   s.spring_n[k] = springs.spring_n, s.spring_t[k] = springs.spring_t;
   s.gain_n[k] = springs.gain_n, s.gain_t[k] = springs.gain_t;
   s.active[k] = 1;

@@ -60,7 +60,7 @@ TEST(Guards, DeepOverlapNamesBothGrains) {
   for (int k = 0; k < 200 && !v; ++k) {
     world.step();
     for (std::size_t c = 0; c < world.pairs().size(); ++c)
-      if (world.pairs().active[c]) deepest = std::max(deepest, world.pairs().delta[c] / kRadius);
+      if (world.pairs().active[c]) deepest = std::max(deepest, world.pairs().overlap(c, world.grains().radius[world.pairs().first[c]]) / kRadius);
     v = check_guards(world, box());
   }
   ASSERT_TRUE(v.has_value()) << "deepest overlap " << deepest;
