@@ -12,9 +12,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "cli/cli_support.hpp"
+#include "cli/same_results.hpp"
 
 namespace shearbox::test {
 namespace {
@@ -32,34 +32,6 @@ std::vector<std::string> scene_args(const std::string& out) {
   return {"run", settling, "--out", out, "--quiet", "--set", "output.checkpoint_every=700"};
 }
 
-nlohmann::json without_timing(const fs::path& summary) {
-  nlohmann::json j = nlohmann::json::parse(read_text(summary));
-  j.erase("wall_time_s");
-  j.erase("particle_steps_per_second");
-  return j;
-}
-
-bool is_checkpoint(const fs::path& rel) { return rel.filename().string().rfind("checkpoint", 0) == 0; }
-
-// Every file of `a` is in `b` with the same bytes (summary.json without its timing), and no more.
-void expect_same_results(const fs::path& a, const fs::path& b) {
-  std::vector<fs::path> files_a, files_b;
-  for (const auto& e : fs::recursive_directory_iterator(a))
-    if (e.is_regular_file() && !is_checkpoint(fs::relative(e.path(), a))) files_a.push_back(fs::relative(e.path(), a));
-  for (const auto& e : fs::recursive_directory_iterator(b))
-    if (e.is_regular_file() && !is_checkpoint(fs::relative(e.path(), b))) files_b.push_back(fs::relative(e.path(), b));
-  std::sort(files_a.begin(), files_a.end());
-  std::sort(files_b.begin(), files_b.end());
-  EXPECT_EQ(files_a, files_b);
-  ASSERT_FALSE(files_a.empty());
-  for (const fs::path& f : files_a) {
-    if (f == "summary.json")
-      EXPECT_EQ(without_timing(a / f), without_timing(b / f));
-    else
-      EXPECT_TRUE(read_text(a / f) == read_text(b / f)) << f << " differs";
-  }
-}
-
 TEST(Checkpoint, SceneStoppedAndResumedIsBitIdentical) {
   CliTempDir dir;
   ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
@@ -69,9 +41,7 @@ TEST(Checkpoint, SceneStoppedAndResumedIsBitIdentical) {
   EXPECT_TRUE(fs::exists(dir / "B/checkpoint.bin"));
   EXPECT_TRUE(fs::exists(dir / "B/checkpoint.prev.bin"));
   EXPECT_FALSE(fs::exists(dir / "B/summary.json"));
-  const ProgramResult resumed = run_program({"resume", "B", "--quiet"}, dir.path());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  expect_same_results(dir / "A", dir / "B");
+  expect_resume_matches(dir.path());
 }
 
 TEST(Checkpoint, RealSigtermThenResume) {
@@ -94,9 +64,7 @@ TEST(Checkpoint, RealSigtermThenResume) {
   ASSERT_TRUE(WIFEXITED(status));
   if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run ended before the signal arrived";
   EXPECT_EQ(WEXITSTATUS(status), 143);
-  const ProgramResult resumed = run_program({"resume", "B", "--quiet"}, dir.path());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  expect_same_results(dir / "A", dir / "B");
+  expect_resume_matches(dir.path());
 }
 
 TEST(Checkpoint, CorruptedOrTruncatedIsRefusedAndPreviousKept) {
@@ -126,9 +94,7 @@ TEST(Checkpoint, CorruptedOrTruncatedIsRefusedAndPreviousKept) {
   EXPECT_EQ(read_text(dir / "B/walls.csv"), walls_before);  // nothing touched by a refused resume
 
   // The previous checkpoint is intact and continues the run to the same bytes.
-  r = run_program({"resume", "B", "--previous", "--quiet"}, dir.path());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_results(dir / "A", dir / "B");
+  expect_resume_matches(dir.path(), {"--previous"});
 }
 
 }  // namespace

@@ -2,15 +2,14 @@
 // --stop-after-steps) during consolidation, or during shear once the failure tracker holds its
 // World copies, and resumed writes every file with the same bytes as a run never stopped; a
 // corrupted checkpoint is refused (exit code 2).
-#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "cli/cli_support.hpp"
+#include "cli/same_results.hpp"
 
 namespace shearbox::test {
 namespace {
@@ -28,35 +27,6 @@ std::vector<std::string> box_args(const std::string& out, std::vector<std::strin
   return a;
 }
 
-nlohmann::json without_timing(const fs::path& summary) {
-  nlohmann::json j = nlohmann::json::parse(read_text(summary));
-  j.erase("wall_time_s");
-  j.erase("particle_steps_per_second");
-  return j;
-}
-
-std::vector<fs::path> result_files(const fs::path& dir) {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().filename().string().rfind("checkpoint", 0) != 0)
-      files.push_back(fs::relative(e.path(), dir));
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-// Every file of `a` is in `b` with the same bytes (summary.json without its timing), and no more.
-void expect_same_results(const fs::path& a, const fs::path& b) {
-  const std::vector<fs::path> files = result_files(a);
-  EXPECT_EQ(files, result_files(b));
-  ASSERT_FALSE(files.empty());
-  for (const fs::path& f : files) {
-    if (f == "summary.json")
-      EXPECT_EQ(without_timing(a / f), without_timing(b / f));
-    else
-      EXPECT_TRUE(read_text(a / f) == read_text(b / f)) << f << " differs";
-  }
-}
-
 void stop_resume_and_compare(std::uint64_t stop_at) {
   CliTempDir dir;
   ASSERT_EQ(run_program(box_args("A"), dir.path()).exit_code, 0);
@@ -66,9 +36,7 @@ void stop_resume_and_compare(std::uint64_t stop_at) {
   EXPECT_NE(stopped.output.find("shearbox resume B"), std::string::npos) << stopped.output;
   EXPECT_TRUE(fs::exists(dir / "B/checkpoint.bin"));
   EXPECT_FALSE(fs::exists(dir / "B/summary.json"));
-  const ProgramResult resumed = run_program({"resume", "B", "--quiet"}, dir.path());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  expect_same_results(dir / "A", dir / "B");
+  expect_resume_matches(dir.path());
 }
 
 TEST(ShearBoxCheckpoint, StoppedInConsolidationAndResumedIsBitIdentical) {
