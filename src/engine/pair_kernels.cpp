@@ -4,39 +4,74 @@
 
 namespace shearbox {
 
-PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, double dt, bool warm_start) {
+PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, double dt, bool warm_start,
+                      const Velocity* vel_start) {
   return {s.first.data(),    s.second.data(),   s.nx.data(),       s.ny.data(),       s.arm_i.data(),
           s.arm_j.data(),    s.spring_n.data(), s.spring_t.data(), s.gain_n.data(),   s.gain_t.data(),
           s.dash_n.data(),   s.dash_t.data(),   s.xi.data(),       s.law.data(),      s.active.data(),
-          s.sliding.data(),  g.pos.data(),      g.vel.data(),      g.radius.data(),   g.inverse.data(),
-          g.material.data(), laws.data(),       static_cast<std::uint32_t>(laws.materials()), dt, warm_start};
+          s.sliding.data(),  g.pos.data(),      g.vel.data(),      vel_start,         g.radius.data(),
+          g.inverse.data(),  g.material.data(), laws.data(),       static_cast<std::uint32_t>(laws.materials()),
+          dt,                warm_start};
 }
 
+namespace {
+
+// Where pair k touches at x_n, and its springs; false (the pair marked apart) when it does not.
+struct PairGeometry {
+  ContactFrame frame;
+  InverseMass qi, qj;
+  double spring_n, spring_t;
+};
+inline bool pair_geometry(const PairView& p, std::size_t k, PairGeometry& g) {
+  const std::uint32_t i = p.i[k], j = p.j[k];
+  p.law[k] = p.material[i] * p.materials + p.material[j];
+  const double dx = p.pos[j].x - p.pos[i].x, dy = p.pos[j].y - p.pos[i].y;
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double ri = p.radius[i], rj = p.radius[j];
+  const double delta = ri + rj - d;
+  if (delta <= 0.0) {  // apart: its stretch stays until finish_contact() books it as lost
+    p.active[k] = p.sliding[k] = 0;
+    p.dash_n[k] = p.dash_t[k] = 0.0;
+    return false;
+  }
+  const double nx = d > 0.0 ? dx / d : 1.0, ny = d > 0.0 ? dy / d : 0.0;
+  g.frame = {nx, ny, ri - 0.5 * delta, rj - 0.5 * delta};
+  g.qi = p.inverse[i], g.qj = p.inverse[j];
+  const ContactLaw& law = p.laws[p.law[k]];
+  g.spring_n = law.kn * delta, g.spring_t = -law.ks * p.xi[k];
+  p.nx[k] = nx, p.ny[k] = ny, p.arm_i[k] = g.frame.arm_i, p.arm_j[k] = g.frame.arm_j;
+  p.spring_n[k] = g.spring_n, p.spring_t[k] = g.spring_t;
+  p.active[k] = 1;
+  return true;
+}
+
+}  // namespace
+
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
+  PairGeometry g;
   for (std::size_t k = begin; k < end; ++k) {
+    if (!pair_geometry(p, k, g)) continue;
     const std::uint32_t i = p.i[k], j = p.j[k];
-    p.law[k] = p.material[i] * p.materials + p.material[j];
-    const double dx = p.pos[j].x - p.pos[i].x, dy = p.pos[j].y - p.pos[i].y;
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double ri = p.radius[i], rj = p.radius[j];
-    const double delta = ri + rj - d;
-    if (delta <= 0.0) {  // apart: its stretch stays until finish_contact() books it as lost
-      p.active[k] = p.sliding[k] = 0;
-      p.dash_n[k] = p.dash_t[k] = 0.0;
-      continue;
-    }
-    const double nx = d > 0.0 ? dx / d : 1.0, ny = d > 0.0 ? dy / d : 0.0;
-    const double arm_i = ri - 0.5 * delta, arm_j = rj - 0.5 * delta;
-    const InverseMass qi = p.inverse[i], qj = p.inverse[j];
-    const double w_n = qi.mass + qj.mass;
-    const double w_t = w_n + arm_i * arm_i * qi.inertia + arm_j * arm_j * qj.inertia;
-    const ContactSprings s = springs_at(p.laws[p.law[k]], delta, p.xi[k], w_n, w_t, p.dt);
-    p.nx[k] = nx, p.ny[k] = ny, p.arm_i[k] = arm_i, p.arm_j[k] = arm_j;
-    p.spring_n[k] = s.spring_n, p.spring_t[k] = s.spring_t, p.gain_n[k] = s.gain_n, p.gain_t[k] = s.gain_t;
-    p.active[k] = 1;
+    const ContactFrame& f = g.frame;
+    const double w_n = g.qi.mass + g.qj.mass;
+    const double w_t = w_n + f.arm_i * f.arm_i * g.qi.inertia + f.arm_j * f.arm_j * g.qj.inertia;
+    const ImplicitGains gains = implicit_gains(p.laws[p.law[k]], w_n, w_t, p.dt);
+    p.gain_n[k] = gains.gain_n, p.gain_t[k] = gains.gain_t;
     if (!p.warm_start) p.dash_n[k] = p.dash_t[k] = 0.0;
-    apply_impulse({nx, ny, arm_i, arm_j}, Body{&p.vel[i], qi.mass, qi.inertia}, Body{&p.vel[j], qj.mass, qj.inertia}, p.dt,
-                  s.spring_n + p.dash_n[k], s.spring_t + p.dash_t[k]);
+    apply_impulse(f, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
+                  g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
+  }
+}
+
+void explicit_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
+  PairGeometry g;
+  for (std::size_t k = begin; k < end; ++k) {
+    if (!pair_geometry(p, k, g)) continue;
+    const std::uint32_t i = p.i[k], j = p.j[k];
+    explicit_dashpots(g.spring_n, g.spring_t, p.laws[p.law[k]], relative(g.frame, p.vel_start[i], p.vel_start[j]),
+                      {p.dash_n[k], p.dash_t[k], p.sliding[k]});
+    apply_impulse(g.frame, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
+                  g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
   }
 }
 

@@ -28,6 +28,7 @@ struct PairView {
   std::uint8_t* sliding;
   const Position* pos;
   Velocity* vel;
+  const Velocity* vel_start;  // velocities at the step's start, before gravity (explicit scheme)
   const double* radius;
   const InverseMass* inverse;
   const std::uint32_t* material;
@@ -36,7 +37,8 @@ struct PairView {
   double dt;
   bool warm_start;          // keep the last step's dashpot forces as the first guess
 
-  static PairView of(ContactSet& pairs, Grains& grains, const ContactLawTable& laws, double dt, bool warm_start);
+  static PairView of(ContactSet& pairs, Grains& grains, const ContactLawTable& laws, double dt, bool warm_start,
+                     const Velocity* vel_start = nullptr);
 };
 
 // The spring pass over [begin, end): every candidate's geometry (a candidate apart gets no
@@ -44,6 +46,12 @@ struct PairView {
 // forces applied as impulses.
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
+
+// The explicit scheme's one pass over [begin, end): geometry, springs and the dashpots at the
+// step's starting velocities (vel_start), capped as the contact law says, applied as one impulse.
+// The implicit response (gain_n, gain_t) is not computed.
+void explicit_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
+void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 
 // One visit of every active pair in [begin, end); returns the largest velocity change, m/s.
 double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);

@@ -135,52 +135,92 @@ SHEARBOX_AVX512 inline void add_impulse(Velocities8& i, Velocities8& j, __m512d 
 
 }  // namespace
 
+namespace {
+
+// pair_geometry() of pair_kernels.cpp for eight pairs: marks them active or apart, and for those
+// touching (mask m) stores their frame and springs.
+struct Geometry8 {
+  __mmask8 m;
+  __m512d nx, ny, arm_i, arm_j, spring_n, spring_t;
+  Inertia8 q;
+  Laws8 law;
+};
+SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k) {
+  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5);
+  Geometry8 g{};
+  const __m256i gi = load_u32(p.i + k), gj = load_u32(p.j + k);
+  const __m256i mi = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gi, 4);
+  const __m256i mj = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gj, 4);
+  const __m256i law = _mm256_add_epi32(_mm256_mullo_epi32(mi, _mm256_set1_epi32(int(p.materials))), mj);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(p.law + k), law);
+  const Pairs8 pi = load_pairs<2>(&p.pos->x, p.i + k), pj = load_pairs<2>(&p.pos->x, p.j + k);
+  const __m512d dx = _mm512_sub_pd(pj.x, pi.x), dy = _mm512_sub_pd(pj.y, pi.y);
+  const __m512d d = _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)));
+  const __m512d ri = gather(0xff, gi, p.radius), rj = gather(0xff, gj, p.radius);
+  const __m512d delta = _mm512_sub_pd(_mm512_add_pd(ri, rj), d);
+  g.m = _mm512_cmp_pd_mask(delta, zero, _CMP_NLE_UQ);  // not (delta <= 0): touching
+  const __mmask8 apart = static_cast<__mmask8>(~g.m);
+  for (unsigned l = 0; l < 8; ++l) {
+    p.active[k + l] = static_cast<std::uint8_t>(g.m >> l & 1u);
+    if (apart >> l & 1u) p.sliding[k + l] = 0;
+  }
+  _mm512_mask_storeu_pd(p.dash_n + k, apart, zero);
+  _mm512_mask_storeu_pd(p.dash_t + k, apart, zero);
+  if (g.m == 0) return g;
+
+  const __mmask8 separated = _mm512_cmp_pd_mask(d, zero, _CMP_GT_OQ);
+  g.nx = _mm512_mask_blend_pd(separated, one, _mm512_div_pd(dx, d));
+  g.ny = _mm512_mask_blend_pd(separated, zero, _mm512_div_pd(dy, d));
+  g.arm_i = _mm512_sub_pd(ri, _mm512_mul_pd(half, delta));
+  g.arm_j = _mm512_sub_pd(rj, _mm512_mul_pd(half, delta));
+  g.q = load_inertia(p, k);
+  g.law = load_laws(p.laws, law, 0xff);
+  g.spring_n = _mm512_mul_pd(g.law.kn, delta);
+  g.spring_t = _mm512_mul_pd(neg(g.law.ks), _mm512_loadu_pd(p.xi + k));
+  _mm512_mask_storeu_pd(p.nx + k, g.m, g.nx);
+  _mm512_mask_storeu_pd(p.ny + k, g.m, g.ny);
+  _mm512_mask_storeu_pd(p.arm_i + k, g.m, g.arm_i);
+  _mm512_mask_storeu_pd(p.arm_j + k, g.m, g.arm_j);
+  _mm512_mask_storeu_pd(p.spring_n + k, g.m, g.spring_n);
+  _mm512_mask_storeu_pd(p.spring_t + k, g.m, g.spring_t);
+  return g;
+}
+
+// relative(): the approach and slide velocities of eight pairs.
+struct Relative8 {
+  __m512d approach, slide;
+};
+SHEARBOX_AVX512 inline Relative8 relative8(const Velocities8& a, const Velocities8& b, __m512d nx, __m512d ny,
+                                           __m512d arm_i, __m512d arm_j) {
+  const __m512d dvx = _mm512_sub_pd(a.x, b.x), dvy = _mm512_sub_pd(a.y, b.y);
+  return {_mm512_add_pd(_mm512_mul_pd(dvx, nx), _mm512_mul_pd(dvy, ny)),
+          _mm512_add_pd(
+              _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(neg(dvx), ny), _mm512_mul_pd(dvy, nx)), _mm512_mul_pd(a.w, arm_i)),
+              _mm512_mul_pd(b.w, arm_j))};
+}
+
+// std::copysign(magnitude, sign_of) for a non-negative magnitude.
+SHEARBOX_AVX512 inline __m512d copysign(__m512d magnitude, __m512d sign_of) {
+  const __m512d sign = _mm512_set1_pd(-0.0);
+  return _mm512_or_pd(_mm512_andnot_pd(sign, magnitude), _mm512_and_pd(sign_of, sign));
+}
+
+}  // namespace
+
 SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
-  const __m512d half = _mm512_set1_pd(0.5);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    const __m256i gi = load_u32(p.i + k), gj = load_u32(p.j + k);
-    const __m256i mi = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gi, 4);
-    const __m256i mj = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gj, 4);
-    const __m256i law = _mm256_add_epi32(_mm256_mullo_epi32(mi, _mm256_set1_epi32(int(p.materials))), mj);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p.law + k), law);
-    const Pairs8 pi = load_pairs<2>(&p.pos->x, p.i + k), pj = load_pairs<2>(&p.pos->x, p.j + k);
-    const __m512d dx = _mm512_sub_pd(pj.x, pi.x), dy = _mm512_sub_pd(pj.y, pi.y);
-    const __m512d d = _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)));
-    const __m512d ri = gather(0xff, gi, p.radius), rj = gather(0xff, gj, p.radius);
-    const __m512d delta = _mm512_sub_pd(_mm512_add_pd(ri, rj), d);
-    const __mmask8 m = _mm512_cmp_pd_mask(delta, zero, _CMP_NLE_UQ);  // not (delta <= 0): touching
-    const __mmask8 apart = static_cast<__mmask8>(~m);
-    for (unsigned l = 0; l < 8; ++l) {
-      p.active[k + l] = static_cast<std::uint8_t>(m >> l & 1u);
-      if (apart >> l & 1u) p.sliding[k + l] = 0;
-    }
-    _mm512_mask_storeu_pd(p.dash_n + k, apart, zero);
-    _mm512_mask_storeu_pd(p.dash_t + k, apart, zero);
+    const Geometry8 g = pair_geometry(p, k);
+    const __mmask8 m = g.m;
     if (m == 0) continue;
-
-    const __mmask8 separated = _mm512_cmp_pd_mask(d, zero, _CMP_GT_OQ);
-    const __m512d nx = _mm512_mask_blend_pd(separated, one, _mm512_div_pd(dx, d));
-    const __m512d ny = _mm512_mask_blend_pd(separated, zero, _mm512_div_pd(dy, d));
-    const __m512d arm_i = _mm512_sub_pd(ri, _mm512_mul_pd(half, delta));
-    const __m512d arm_j = _mm512_sub_pd(rj, _mm512_mul_pd(half, delta));
-    const Inertia8 q = load_inertia(p, k);
+    const Inertia8& q = g.q;
     const __m512d w_n = _mm512_add_pd(q.im, q.jm);
-    const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(arm_i, arm_i), q.ii)),
-                                      _mm512_mul_pd(_mm512_mul_pd(arm_j, arm_j), q.ji));
-    const Laws8 c = load_laws(p.laws, law, 0xff);
-    // springs_at()
-    const __m512d spring_n = _mm512_mul_pd(c.kn, delta);
-    const __m512d spring_t = _mm512_mul_pd(neg(c.ks), _mm512_loadu_pd(p.xi + k));
-    const __m512d gain_n = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, c.eta_n), w_n)));
-    const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, c.eta_s), w_t)));
-    _mm512_mask_storeu_pd(p.nx + k, m, nx);
-    _mm512_mask_storeu_pd(p.ny + k, m, ny);
-    _mm512_mask_storeu_pd(p.arm_i + k, m, arm_i);
-    _mm512_mask_storeu_pd(p.arm_j + k, m, arm_j);
-    _mm512_mask_storeu_pd(p.spring_n + k, m, spring_n);
-    _mm512_mask_storeu_pd(p.spring_t + k, m, spring_t);
+    const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(g.arm_i, g.arm_i), q.ii)),
+                                      _mm512_mul_pd(_mm512_mul_pd(g.arm_j, g.arm_j), q.ji));
+    // implicit_gains()
+    const __m512d gain_n = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, g.law.eta_n), w_n)));
+    const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, g.law.eta_s), w_t)));
     _mm512_mask_storeu_pd(p.gain_n + k, m, gain_n);
     _mm512_mask_storeu_pd(p.gain_t + k, m, gain_t);
     __m512d dn = zero, dt0 = zero;
@@ -192,15 +232,48 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
       _mm512_mask_storeu_pd(p.dash_t + k, m, zero);
     }
     Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-    add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, _mm512_add_pd(spring_n, dn), _mm512_add_pd(spring_t, dt0));
+    add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, q, _mm512_add_pd(g.spring_n, dn),
+                _mm512_add_pd(g.spring_t, dt0));
     store_velocities(p.vel, p.i + k, m, a);
     store_velocities(p.vel, p.j + k, m, b);
   }
   spring_pairs_scalar(p, k, end);
 }
 
+SHEARBOX_AVX512 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
+  std::size_t k = begin;
+  for (; k + 8 <= end; k += 8) {
+    const Geometry8 g = pair_geometry(p, k);
+    const __mmask8 m = g.m;
+    if (m == 0) continue;
+    // explicit_dashpots() at the step's starting velocities
+    const Relative8 u = relative8(load_velocities(p.vel_start, p.i + k), load_velocities(p.vel_start, p.j + k), g.nx,
+                                  g.ny, g.arm_i, g.arm_j);
+    __m512d dash_n = _mm512_mul_pd(g.law.eta_n, u.approach);
+    const __mmask8 pulls = _mm512_cmp_pd_mask(_mm512_add_pd(g.spring_n, dash_n), zero, _CMP_LT_OQ);
+    dash_n = _mm512_mask_blend_pd(pulls, dash_n, neg(g.spring_n));
+    const __m512d fn = _mm512_add_pd(g.spring_n, dash_n);
+    __m512d ft = _mm512_sub_pd(g.spring_t, _mm512_mul_pd(g.law.eta_s, u.slide));
+    const __m512d cap = _mm512_mul_pd(g.law.mu, fn);
+    const __mmask8 slides = _mm512_cmp_pd_mask(abs(ft), cap, _CMP_GT_OQ);
+    ft = _mm512_mask_blend_pd(slides, ft, copysign(cap, ft));
+    const __m512d dash_t = _mm512_sub_pd(ft, g.spring_t);
+    _mm512_mask_storeu_pd(p.dash_n + k, m, dash_n);
+    _mm512_mask_storeu_pd(p.dash_t + k, m, dash_t);
+    for (unsigned l = 0; l < 8; ++l)
+      if (m >> l & 1u) p.sliding[k + l] = static_cast<std::uint8_t>(slides >> l & 1u);
+    Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
+    add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, _mm512_add_pd(g.spring_n, dash_n),
+                _mm512_add_pd(g.spring_t, dash_t));
+    store_velocities(p.vel, p.i + k, m, a);
+    store_velocities(p.vel, p.j + k, m, b);
+  }
+  explicit_pairs_scalar(p, k, end);
+}
+
 SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
-  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), sign = _mm512_set1_pd(-0.0);
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
   __m512d largest = zero;
   std::size_t n = begin;
   for (; n + 8 <= end; n += 8) {
@@ -219,12 +292,8 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
                                       _mm512_mul_pd(_mm512_mul_pd(arm_j, arm_j), q.ji));
     const __m512d dn0 = _mm512_loadu_pd(p.dash_n + n), dt0 = _mm512_loadu_pd(p.dash_t + n);
 
-    // relative()
-    const __m512d dvx = _mm512_sub_pd(a.x, b.x), dvy = _mm512_sub_pd(a.y, b.y);
-    const __m512d approach = _mm512_add_pd(_mm512_mul_pd(dvx, nx), _mm512_mul_pd(dvy, ny));
-    const __m512d slide = _mm512_add_pd(
-        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(neg(dvx), ny), _mm512_mul_pd(dvy, nx)), _mm512_mul_pd(a.w, arm_i)),
-        _mm512_mul_pd(b.w, arm_j));
+    const Relative8 u = relative8(a, b, nx, ny, arm_i, arm_j);
+    const __m512d approach = u.approach, slide = u.slide;
     // solve_contact()
     __m512d dash_n = _mm512_add_pd(dn0, _mm512_mul_pd(_mm512_sub_pd(_mm512_mul_pd(law.eta_n, approach), dn0), gain_n));
     const __mmask8 pulls = _mm512_cmp_pd_mask(_mm512_add_pd(spring_n, dash_n), zero, _CMP_LT_OQ);
@@ -235,8 +304,7 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
     const __m512d ft = _mm512_add_pd(spring_t, dash_t);
     const __m512d cap = _mm512_mul_pd(law.mu, fn);
     const __mmask8 slides = _mm512_cmp_pd_mask(abs(ft), cap, _CMP_GT_OQ);
-    const __m512d capped = _mm512_or_pd(_mm512_andnot_pd(sign, cap), _mm512_and_pd(ft, sign));  // copysign
-    dash_t = _mm512_mask_blend_pd(slides, dash_t, _mm512_sub_pd(capped, spring_t));
+    dash_t = _mm512_mask_blend_pd(slides, dash_t, _mm512_sub_pd(copysign(cap, ft), spring_t));
     const __m512d d_n = _mm512_sub_pd(dash_n, dn0), d_t = _mm512_sub_pd(dash_t, dt0);
     _mm512_mask_storeu_pd(p.dash_n + n, m, dash_n);
     _mm512_mask_storeu_pd(p.dash_t + n, m, dash_t);

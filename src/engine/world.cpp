@@ -161,12 +161,12 @@ void World::step_passes(bool team) {
     start_step(r);
     wall_geometry(r);
   });
-  apply_springs(team);
-  barrier();
   if (settings_.integrator.scheme == Scheme::implicit_dashpots) {
+    apply_springs(team);
+    barrier();
     solve_dashpots_implicit(team);
   } else {
-    apply_dashpots_explicit(team);
+    apply_forces_explicit(team);
     barrier();
   }
   // Finishing reads velocities and the region's own positions; drift writes positions: each
@@ -266,13 +266,12 @@ double World::drop_duplicate_wall_ends(std::size_t from, std::size_t m) {
   return lost;
 }
 
-// Pair geometry at x_n, computed here colour by colour, and the explicit springs (with the
-// warm-started dashpot forces) of every contact: v* = v_n + dt M^-1 (F_spring + F_gravity).
+// The implicit scheme's first pass: pair geometry at x_n, computed here colour by colour, and the
+// explicit springs (with the warm-started dashpot forces) of every contact: v* = v_n + dt M^-1 (F_spring + F_gravity).
 void World::apply_springs(bool team) {
   const double dt = settings_.dt;
-  const bool warm = settings_.integrator.warm_start && settings_.integrator.scheme == Scheme::implicit_dashpots;
   Grains& g = grains_;
-  const PairView view = PairView::of(pairs_, grains_, laws_, dt, warm);
+  const PairView view = PairView::of(pairs_, grains_, laws_, dt, settings_.integrator.warm_start);
   const bool vector = settings_.integrator.vector_kernel && avx512_available();
   auto pair_run = [&](std::size_t begin, std::size_t end) {
     if (vector) {
@@ -343,28 +342,31 @@ void World::solve_dashpots_implicit(bool team) {
   if (residual > set.tolerance) ++stats_.unconverged_steps;
 }
 
-// Explicit dashpots at v_n (both sides' velocities of the step's start), then their impulses.
-void World::apply_dashpots_explicit(bool team) {
+// The explicit scheme in one pass: each contact's geometry and springs at x_n and its dashpots at
+// v_n (the velocities of the step's start), applied as one impulse.
+void World::apply_forces_explicit(bool team) {
   const double dt = settings_.dt;
   Grains& g = grains_;
-  auto visit = [&](ContactSet& s, std::size_t k, Body bi, Body bj, const Velocity& vi, const Velocity& vj) {
-    explicit_dashpots(s.spring_n[k], s.spring_t[k], laws_.at(s.law[k]), relative(frame_of(s, k), vi, vj),
-                      dashpots_of(s, k));
-    apply_impulse(frame_of(s, k), bi, bj, dt, s.dash_n[k], s.dash_t[k]);
-  };
+  const PairView view = PairView::of(pairs_, grains_, laws_, dt, false, vel_old_.data());
+  const bool vector = settings_.integrator.vector_kernel && avx512_available();
   auto pair_run = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) {
-      if (!pairs_.active[k]) continue;
-      const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-      visit(pairs_, k, grain_body(g, i), grain_body(g, j), vel_old_[i], vel_old_[j]);
+    if (vector) {
+      explicit_pairs_avx512(view, begin, end);
+    } else {
+      explicit_pairs_scalar(view, begin, end);
     }
     return 0.0;
   };
+  ContactSet& w = wall_contacts_;
   auto wall_visit = [&](std::uint32_t k) {
-    if (!wall_contacts_.active[k]) return 0.0;
-    const std::uint32_t i = wall_contacts_.first[k];
-    Velocity wall_velocity = wall_vel_[wall_contacts_.second[k]];
-    visit(wall_contacts_, k, grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, vel_old_[i], wall_velocity);
+    if (!w.active[k]) return 0.0;
+    const std::uint32_t i = w.first[k];
+    Velocity wall_velocity = wall_vel_[w.second[k]];  // immovable: inverse mass 0
+    const ContactFrame f = frame_of(w, k);
+    explicit_dashpots(w.spring_n[k], w.spring_t[k], laws_.at(w.law[k]), relative(f, vel_old_[i], wall_velocity),
+                      dashpots_of(w, k));
+    apply_impulse(f, grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt, w.spring_n[k] + w.dash_n[k],
+                  w.spring_t[k] + w.dash_t[k]);
     return 0.0;
   };
   in_colour_order(pair_run, wall_visit, team);

@@ -109,7 +109,7 @@ class World {
   double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);
   void apply_springs(bool team);
   void solve_dashpots_implicit(bool team);
-  void apply_dashpots_explicit(bool team);
+  void apply_forces_explicit(bool team);
   void finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, const Velocity& i_old,
                       const Velocity& j_new, const Velocity& j_old, EnergyLedger& e);
   EnergyLedger finish_pairs(int group);

@@ -1,23 +1,36 @@
 #include "scenarios/world_setup.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <omp.h>
 
 namespace shearbox {
 
-StabilityReport check_time_step(const Scene& scene) {
+namespace {
+StabilityReport refuse_beyond_limit(const Scene& scene) {
   const StabilityReport rep = stability_limits(scene.grains, scene.walls, scene.laws, scene.settings);
-  if (!rep.stable) {
+  if (!rep.stable && !scene.run_beyond_stability_limit) {
     Diagnostics d;
     d.add({scene.source.string(), scene.time_step_line, "simulation.time_step",
-           "is beyond the stability limit of the integrator: " + rep.explanation});
+           "is beyond the stability limit of the integrator: " + rep.explanation +
+               " (integrator.stability_limit = \"warn\" runs it anyway)"});
     throw ConfigError(d);
   }
   return rep;
 }
+}  // namespace
+
+StabilityReport check_time_step(const Scene& scene) {
+  const StabilityReport rep = refuse_beyond_limit(scene);
+  if (!rep.stable)
+    std::fprintf(stderr, "%s: warning: simulation.time_step is beyond the stability limit, run as asked "
+                         "(integrator.stability_limit = \"warn\"): %s\n",
+                 scene.source.string().c_str(), rep.explanation.c_str());
+  return rep;
+}
 
 World make_world(const Scene& scene) {
-  check_time_step(scene);
+  refuse_beyond_limit(scene);
   return World(scene.grains, scene.walls, scene.laws, scene.settings);
 }
 

@@ -9,7 +9,8 @@
 
 namespace shearbox {
 
-// Throws ConfigError naming simulation.time_step when the step is beyond the stability limit.
+// Throws ConfigError naming simulation.time_step when the step is beyond the stability limit,
+// unless the scene says integrator.stability_limit = "warn": then it warns on stderr once.
 StabilityReport check_time_step(const Scene& scene);
 
 World make_world(const Scene& scene);

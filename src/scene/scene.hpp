@@ -48,6 +48,7 @@ struct Scene {
   std::string name;                       // results go to results/<name>/ by default
   std::filesystem::path source;           // the file it came from
   std::int64_t time_step_line = 0;        // line of simulation.time_step, for the stability message
+  bool run_beyond_stability_limit = false; // integrator.stability_limit = "warn": run it, say so
   std::uint64_t seed = 1;
   int threads = 0;                        // 0: all cores
   std::vector<Material> materials;

@@ -161,7 +161,10 @@ const std::vector<BadInput> rows = {
       "dt must be below 0.0001096 s (asked 0.001 s"}},
     {"explicit_scheme_at_paper_step", {}, paper, {"integrator.scheme=explicit"},
      {"'simulation.time_step': is beyond the stability limit", "explicit dashpots",
-      "dt must be below 1.172e-05 s (asked 0.0001 s", "the implicit scheme takes this step"}},
+      "dt must be below 1.172e-05 s (asked 0.0001 s", "the implicit scheme takes this step",
+      "integrator.stability_limit = \"warn\" runs it anyway"}},
+    {"stability_limit_unknown_word", {}, paper, {"integrator.stability_limit=ignore"},
+     {"'integrator.stability_limit'", "ignore", "refuse", "warn"}},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
@@ -246,6 +249,22 @@ TEST(BadInput, ValidSceneIsAccepted) {  // the table's base scene itself is fine
   write_text(dir / "scene.toml", base_scene);
   const ProgramResult r = run_program({"check", "scene.toml"}, dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+// Asked for, a step beyond the limit runs, and says so on stderr and in summary.json.
+TEST(BadInput, StepBeyondTheLimitRunsWhenTheSceneSaysWarn) {
+  CliTempDir dir;
+  write_text(dir / "scene.toml", base_scene);
+  const std::vector<std::string> run = {"run", "scene.toml", "--out", "out", "--quiet", "--set", "simulation.time_step=1e-4",
+                                        "--set", "integrator.scheme=explicit"};
+  const ProgramResult refused = run_program(run, dir.path());
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  std::vector<std::string> warned = run;
+  warned.insert(warned.end(), {"--set", "integrator.stability_limit=warn"});
+  const ProgramResult r = run_program(warned, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: simulation.time_step is beyond the stability limit"), std::string::npos) << r.output;
+  EXPECT_NE(read_text(dir / "out" / "summary.json").find("\"within_limit\": false"), std::string::npos);
 }
 
 TEST(BadInput, NonEmptyOutputFolderIsRefusedWithoutForce) {

@@ -17,12 +17,18 @@ struct Measured {
 
 // Two grains approach head-on at relative speed v0 (no gravity); returns their restitution and
 // how long the force was non-zero.
-Measured pair_impact(double r1, double r2, ContactLaw law, double dt) {
+WorldSettings scheme_settings(double dt, Scheme scheme) {
+  WorldSettings s = settings(dt);
+  s.integrator.scheme = scheme;
+  return s;
+}
+
+Measured pair_impact(double r1, double r2, ContactLaw law, double dt, Scheme scheme = Scheme::implicit_dashpots) {
   Grains g;
   const double v0 = 0.1;
   g.add({0.0, 0.0}, {0.5 * v0, 0.0, 0.0}, r1, kDensity, 0);
   g.add({r1 + r2 + 1e-6, 0.0}, {-0.5 * v0, 0.0, 0.0}, r2, kDensity, 0);
-  World world(std::move(g), {}, paper_laws(law), settings(dt));
+  World world(std::move(g), {}, paper_laws(law), scheme_settings(dt, scheme));
   double contact_time = 0.0;
   for (int s = 0; s < 200000; ++s) {
     world.step();
@@ -36,12 +42,12 @@ Measured pair_impact(double r1, double r2, ContactLaw law, double dt) {
   return {(v[1].vx - v[0].vx) / v0, contact_time};
 }
 
-Measured wall_impact(ContactLaw law, double dt) {
+Measured wall_impact(ContactLaw law, double dt, Scheme scheme = Scheme::implicit_dashpots) {
   Grains g;
   const double v0 = 0.1;
   g.add({0.0, kRadius + 1e-6}, {0.0, -v0, 0.0}, kRadius, kDensity, 0);
   Walls walls{Wall{.name = "floor", .a = {-1.0, 0.0}, .b = {1.0, 0.0}, .material = 1}};
-  World world(std::move(g), std::move(walls), paper_laws(grain_grain(), law), settings(dt));
+  World world(std::move(g), std::move(walls), paper_laws(grain_grain(), law), scheme_settings(dt, scheme));
   double contact_time = 0.0;
   for (int s = 0; s < 200000; ++s) {
     world.step();
@@ -94,6 +100,20 @@ TEST(WallImpact, Table1GrainWallMatchesTheNoTensionSolution) {
   const Measured m = wall_impact(law, exact.duration / kStepsPerContact);
   EXPECT_NEAR(m.restitution, exact.restitution, 0.01 * exact.restitution);
   EXPECT_NEAR(m.duration, exact.duration, 0.01 * exact.duration);
+}
+
+// The explicit scheme (dashpots at the step's starting velocities, all of a contact's force as one
+// impulse) converges to the same law: Table 1 grain-grain and grain-wall impacts, 1 % as above.
+TEST(ExplicitScheme, Table1ImpactsMatchTheNoTensionSolution) {
+  const Impact pair = no_tension_impact(20000.0, 7.10, kMass / 2.0);
+  const Measured p = pair_impact(kRadius, kRadius, grain_grain(), pair.duration / kStepsPerContact, Scheme::explicit_euler);
+  EXPECT_NEAR(p.restitution, pair.restitution, 0.01 * pair.restitution);
+  EXPECT_NEAR(p.duration, pair.duration, 0.01 * pair.duration);
+  const ContactLaw law = grain_wall();
+  const Impact wall = no_tension_impact(law.kn, law.eta_n, kMass);
+  const Measured w = wall_impact(law, wall.duration / kStepsPerContact, Scheme::explicit_euler);
+  EXPECT_NEAR(w.restitution, wall.restitution, 0.01 * wall.restitution);
+  EXPECT_NEAR(w.duration, wall.duration, 0.01 * wall.duration);
 }
 
 }  // namespace

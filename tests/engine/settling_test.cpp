@@ -131,7 +131,7 @@ TEST(Determinism, ExplicitSchemeGivesBitIdenticalResultsOnOneAndTwoThreads) {
 // Two grain materials (so that neighbouring contacts follow different laws) and a spread of
 // radii, settling at the paper's step with the default tolerance: every branch of the sweep
 // (no tension, sliding, both laws) is taken.
-World mixed_bed() {
+World mixed_bed(Scheme scheme = Scheme::implicit_dashpots) {
   Walls walls = box(0.04, 0.06);
   Grains g;
   Random rng(7);
@@ -144,10 +144,14 @@ World mixed_bed() {
   laws.set(0, 2, {18000.0, 4500.0, 6.5, 3.2, 0.7});
   laws.set(2, 1, grain_wall());
   laws.set(1, 1, ContactLaw{});
-  WorldSettings s = settings(1e-4, {0.0, -9.81});
+  // The explicit scheme needs a step within its damping limit.
+  WorldSettings s = settings(scheme == Scheme::explicit_euler ? 1e-5 : 1e-4, {0.0, -9.81});
   s.integrator = IntegratorSettings{};
+  s.integrator.scheme = scheme;
   return World(std::move(g), std::move(walls), laws, s);
 }
+
+bool same_ledger(const EnergyLedger& a, const EnergyLedger& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Determinism, VectorSweepKernelGivesTheScalarLoopsBits) {
   if (!avx512_available()) GTEST_SKIP() << "this processor has no AVX-512: only the scalar loop runs here";
@@ -168,6 +172,29 @@ TEST(Determinism, VectorSweepKernelGivesTheScalarLoopsBits) {
   EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
   EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
   EXPECT_EQ(vector.solver_stats().sweeps, scalar.solver_stats().sweeps);
+  EXPECT_TRUE(same_ledger(vector.ledger(), scalar.ledger()));
+}
+
+TEST(Determinism, ExplicitVectorKernelGivesTheScalarLoopsBits) {
+  if (!avx512_available()) GTEST_SKIP() << "this processor has no AVX-512: only the scalar loop runs here";
+  World vector = mixed_bed(Scheme::explicit_euler), scalar = mixed_bed(Scheme::explicit_euler);
+  IntegratorSettings off = scalar.settings().integrator;
+  off.vector_kernel = false;
+  scalar.set_integrator(off);
+  std::size_t sliding = 0, touching = 0;
+  for (int block = 0; block < 6; ++block) {
+    vector.run(2500);
+    scalar.run(2500);
+    for (std::uint8_t s : vector.pairs().sliding) sliding += s;
+    for (std::uint8_t a : vector.pairs().active) touching += a;
+  }
+  EXPECT_GT(sliding, 0u);  // the Coulomb branch was taken
+  EXPECT_GT(touching, 6000u);
+  const Grains &a = vector.grains(), &b = scalar.grains();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
+  EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
+  EXPECT_TRUE(same_ledger(vector.ledger(), scalar.ledger()));
 }
 
 }  // namespace
