@@ -92,4 +92,48 @@ double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end)
   return largest;
 }
 
+EnergyLedger FinishSums::total() const {
+  EnergyLedger e;
+  for (int l = 0; l < 8; ++l) {
+    e.dissipated_normal += normal[l];
+    e.dissipated_tangential += tangential[l];
+    e.dissipated_slip += slip[l];
+    e.lost_at_opening += opening[l];
+  }
+  return e;
+}
+
+void finish_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin, FinishSums& sums) {
+  const double dt = p.dt;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::size_t lane = (k - origin) & 7u;
+    const ContactLaw& law = p.laws[p.law[k]];
+    if (!p.active[k]) {
+      if (p.xi[k] != 0.0) {
+        sums.opening[lane] += 0.5 * law.ks * p.xi[k] * p.xi[k];
+        p.xi[k] = 0.0;
+      }
+      continue;
+    }
+    const std::uint32_t i = p.i[k], j = p.j[k];
+    const ContactFrame f{p.nx[k], p.ny[k], p.arm_i[k], p.arm_j[k]};
+    const Relative u_new = relative(f, p.vel[i], p.vel[j]), u_old = relative(f, p.vel_start[i], p.vel_start[j]);
+    const double approach = 0.5 * (u_new.approach + u_old.approach);
+    const double slide = 0.5 * (u_new.slide + u_old.slide);
+    const double ft = p.spring_t[k] + p.dash_t[k];
+    sums.normal[lane] += dt * p.dash_n[k] * approach;
+    const double xi_old = p.xi[k];
+    double xi = xi_old + dt * u_new.slide;
+    if (p.sliding[k]) {
+      // The slider rule: the stretch is reset so that spring plus dashpot equal the cap (see
+      // World::finish_contact(), which says what the budget books).
+      xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
+      sums.slip[lane] += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
+    } else {
+      sums.tangential[lane] += -dt * p.dash_t[k] * slide;
+    }
+    p.xi[k] = xi;
+  }
+}
+
 }  // namespace shearbox

@@ -10,6 +10,7 @@
 
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
+#include "engine/energy.hpp"
 #include "engine/grains.hpp"
 
 namespace shearbox {
@@ -22,7 +23,7 @@ struct PairView {
   double *spring_n, *spring_t, *gain_n, *gain_t;
   double* dash_n;
   double* dash_t;
-  const double* xi;
+  double* xi;
   std::uint32_t* law;
   std::uint8_t* active;
   std::uint8_t* sliding;
@@ -56,6 +57,21 @@ void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end
 // One visit of every active pair in [begin, end); returns the largest velocity change, m/s.
 double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
+
+// The energy terms of the finishing pass, lane by lane: contact k of a run that starts at
+// `origin` adds to lane (k - origin) % 8, and the lanes are added in order at the end. So the
+// vector kernel, which takes eight contacts at a time, and the scalar loop give the same bits.
+struct FinishSums {
+  double normal[8] = {}, tangential[8] = {}, slip[8] = {}, opening[8] = {};
+  EnergyLedger total() const;
+};
+
+// The finishing pass over the pairs [begin, end) (World::finish_contact() for a wall contact):
+// each contact's new tangential stretch from the step's end velocities and its energy terms
+// with the velocities averaged over the step (vel_start and vel), so that dKE = dt F.v_mean.
+// A candidate that stopped touching loses the spring energy its stretch held.
+void finish_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin, FinishSums& sums);
+void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
 
 // True when this processor runs the AVX-512 kernels.
 bool avx512_available();

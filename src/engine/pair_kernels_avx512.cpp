@@ -323,4 +323,54 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
   return result;
 }
 
+SHEARBOX_AVX512 void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums) {
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
+  __m512d normal = zero, tangential = zero, slip = zero, opening = zero;
+  std::size_t k = begin;
+  for (; k + 8 <= end; k += 8) {
+    const __mmask8 m = load_mask(p.active + k), sliding = load_mask(p.sliding + k);
+    const Laws8 law = load_laws(p.laws, load_u32(p.law + k), 0xff);
+    const __m512d xi_old = _mm512_loadu_pd(p.xi + k);
+    // Apart: the stretch's energy is lost.
+    const __mmask8 opened = static_cast<__mmask8>(~m) & _mm512_cmp_pd_mask(xi_old, zero, _CMP_NEQ_UQ);
+    opening = _mm512_mask_add_pd(opening, opened, opening,
+                                 _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(half, law.ks), xi_old), xi_old));
+    _mm512_mask_storeu_pd(p.xi + k, opened, zero);
+    if (m == 0) continue;
+    const __m512d nx = _mm512_loadu_pd(p.nx + k), ny = _mm512_loadu_pd(p.ny + k);
+    const __m512d arm_i = _mm512_loadu_pd(p.arm_i + k), arm_j = _mm512_loadu_pd(p.arm_j + k);
+    const Relative8 u_new =
+        relative8(load_velocities(p.vel, p.i + k), load_velocities(p.vel, p.j + k), nx, ny, arm_i, arm_j);
+    const Relative8 u_old =
+        relative8(load_velocities(p.vel_start, p.i + k), load_velocities(p.vel_start, p.j + k), nx, ny, arm_i, arm_j);
+    const __m512d approach = _mm512_mul_pd(half, _mm512_add_pd(u_new.approach, u_old.approach));
+    const __m512d slide = _mm512_mul_pd(half, _mm512_add_pd(u_new.slide, u_old.slide));
+    const __m512d dash_n = _mm512_loadu_pd(p.dash_n + k), dash_t = _mm512_loadu_pd(p.dash_t + k);
+    const __m512d ft = _mm512_add_pd(_mm512_loadu_pd(p.spring_t + k), dash_t);
+    normal = _mm512_mask_add_pd(normal, m, normal, _mm512_mul_pd(_mm512_mul_pd(dt, dash_n), approach));
+    __m512d xi = _mm512_add_pd(xi_old, _mm512_mul_pd(dt, u_new.slide));
+    const __mmask8 slides = m & sliding, holds = m & static_cast<__mmask8>(~sliding);
+    if (slides) {
+      const __mmask8 springy = _mm512_cmp_pd_mask(law.ks, zero, _CMP_GT_OQ);
+      const __m512d reset = _mm512_add_pd(
+          _mm512_div_pd(neg(_mm512_add_pd(ft, _mm512_mul_pd(law.eta_s, u_new.slide))), law.ks),
+          _mm512_mul_pd(dt, u_new.slide));
+      xi = _mm512_mask_blend_pd(slides, xi, _mm512_mask_blend_pd(springy, zero, reset));
+      const __m512d loss = _mm512_sub_pd(
+          _mm512_mul_pd(_mm512_mul_pd(neg(dt), ft), slide),
+          _mm512_mul_pd(_mm512_mul_pd(half, law.ks),
+                        _mm512_sub_pd(_mm512_mul_pd(xi, xi), _mm512_mul_pd(xi_old, xi_old))));
+      slip = _mm512_mask_add_pd(slip, slides, slip, loss);
+    }
+    tangential = _mm512_mask_add_pd(tangential, holds, tangential,
+                                    _mm512_mul_pd(_mm512_mul_pd(neg(dt), dash_t), slide));
+    _mm512_mask_storeu_pd(p.xi + k, m, xi);
+  }
+  _mm512_storeu_pd(sums.normal, normal);
+  _mm512_storeu_pd(sums.tangential, tangential);
+  _mm512_storeu_pd(sums.slip, slip);
+  _mm512_storeu_pd(sums.opening, opening);
+  finish_pairs_scalar(p, k, end, begin, sums);
+}
+
 }  // namespace shearbox

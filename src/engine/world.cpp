@@ -17,6 +17,8 @@ namespace {
 // two barriers (docs/performance.md).
 constexpr std::size_t kPairsParallel = 2000;
 
+inline bool is_finite(double x) { return x - x == 0.0; }
+
 ContactFrame frame_of(const ContactSet& s, std::size_t k) { return {s.nx[k], s.ny[k], s.arm_i[k], s.arm_j[k]}; }
 // A wall contact's springs; its inverse effective masses as wall_geometry() found them.
 ContactSprings wall_springs_of(const ContactSet& s, std::size_t k, const InverseMass& q) {
@@ -125,10 +127,13 @@ void World::step() {
     step_passes(false);
   }
   for (const EnergyLedger& part : step_sums_) ledger_ += part;
+  bool finite = region_finite_[0] && region_finite_[1];
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     walls_[w].force = wall_loads_[0][w].force + wall_loads_[1][w].force;
     walls_[w].torque = wall_loads_[0][w].torque + wall_loads_[1][w].torque;
+    finite = finite && is_finite(walls_[w].force.x) && is_finite(walls_[w].force.y);
   }
+  last_step_finite_ = finite;
   for (Wall& w : walls_) {
     const Vec2 step = settings_.dt * w.velocity;
     w.a = w.a + step;
@@ -408,13 +413,15 @@ void World::finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, 
 }
 
 EnergyLedger World::finish_pairs(int group) {
-  EnergyLedger e;
   const auto [begin, end] = group_pairs(group);
-  for (std::size_t k = begin; k < end; ++k) {
-    const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
-    finish_contact(pairs_, k, grains_.vel[i], vel_old_[i], grains_.vel[j], vel_old_[j], e);
+  const PairView view = PairView::of(pairs_, grains_, laws_, settings_.dt, false, vel_old_.data());
+  FinishSums sums;
+  if (settings_.integrator.vector_kernel && avx512_available()) {
+    finish_pairs_avx512(view, begin, end, sums);
+  } else {
+    finish_pairs_scalar(view, begin, end, begin, sums);
   }
-  return e;
+  return sums.total();
 }
 
 // A region's wall contacts: their energy terms into the region's part of the step's sums, the
@@ -437,14 +444,20 @@ void World::finish_walls(int region) {
   }
 }
 
+// Also tells whether the region's new state is finite: x - x is 0 for a finite x, NaN otherwise
+// (a NaN velocity makes a NaN position, so the positions and spins tell it all).
 void World::drift(int region) {
   const double dt = settings_.dt;
   const auto [begin, end] = region_grains(region);
+  double any[4] = {};  // four sums, so that the additions do not wait on each other
   for (std::size_t i = begin; i < end; ++i) {
     grains_.pos[i].x += dt * grains_.vel[i].vx;
     grains_.pos[i].y += dt * grains_.vel[i].vy;
     grains_.angle[i] += dt * grains_.vel[i].w;
+    any[i & 3] += (grains_.pos[i].x - grains_.pos[i].x) + (grains_.pos[i].y - grains_.pos[i].y) +
+                  (grains_.angle[i] - grains_.angle[i]);
   }
+  region_finite_[std::size_t(region)] = any[0] + any[1] + any[2] + any[3] == 0.0;
 }
 
 double World::kinetic_energy() const {

@@ -64,6 +64,9 @@ class World {
   }
 
   double time() const { return time_; }
+  // True when the last step left every grain's position, velocity and spin and every wall's load
+  // finite (checked as the step wrote them, at no extra pass; engine/guards.hpp checks any state).
+  bool last_step_finite() const { return last_step_finite_; }
   std::uint64_t step_count() const { return step_count_; }
   double dt() const { return settings_.dt; }
   const WorldSettings& settings() const { return settings_; }
@@ -147,6 +150,8 @@ class World {
   double time_ = 0.0;
   std::uint64_t step_count_ = 0;
   bool force_rebuild_ = true;
+  std::array<std::uint8_t, 2> region_finite_{1, 1};  // drift's verdict per region
+  bool last_step_finite_ = true;
 };
 
 }  // namespace shearbox

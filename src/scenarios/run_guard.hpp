@@ -18,7 +18,7 @@ class RunGuard {
 
   void after_step(const World& world) {
     if (settings_.check_every == 0) return;
-    if (world.step_count() % settings_.check_every == 0 || !state_is_finite(world)) check(world);
+    if (world.step_count() % settings_.check_every == 0 || !world.last_step_finite()) check(world);
   }
   // The full check now; throws RunGuardError after writing the diagnostic snapshot.
   void check(const World& world) const;

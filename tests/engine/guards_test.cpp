@@ -45,6 +45,17 @@ TEST(Guards, NonFiniteVelocityNamesTheGrain) {
   EXPECT_NE(v->what.find("non-finite"), std::string::npos) << v->what;
 }
 
+// The run loops rely on the step's own verdict rather than a pass over the grains.
+TEST(Guards, StepReportsTheNonFiniteStateItWrote) {
+  World world = two_grains(1e-4);
+  world.run(3);
+  EXPECT_TRUE(world.last_step_finite());
+  world.grains().vel[0].w = std::numeric_limits<double>::infinity();
+  world.step();
+  EXPECT_FALSE(world.last_step_finite());
+  EXPECT_FALSE(state_is_finite(world));
+}
+
 TEST(Guards, InfinitePositionIsNonFinite) {
   World world = two_grains(1e-4);
   world.grains().pos[0].x = std::numeric_limits<double>::infinity();
