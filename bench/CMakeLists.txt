@@ -13,6 +13,8 @@ add_test(NAME bench_engine_smoke
          COMMAND engine_bench --benchmark_min_time=0.01)
 set_tests_properties(bench_engine_smoke PROPERTIES ENVIRONMENT "SHEARBOX_BENCH_GRAINS=300" TIMEOUT 300 LABELS bench)
 add_test(NAME bench_scaling_smoke COMMAND scaling 300 5 5)
+add_test(NAME bench_scaling_smoke_explicit COMMAND scaling 300 5 5 explicit)
+set_tests_properties(bench_scaling_smoke_explicit PROPERTIES TIMEOUT 300 LABELS bench)
 set_tests_properties(bench_scaling_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 add_test(NAME bench_threads_identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shearbox>)

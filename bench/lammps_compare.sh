@@ -2,8 +2,9 @@
 # LAMMPS against this program on the two peer workloads of ../shared/peer/lammps/ (see
 # docs/performance.md). Installs LAMMPS from Debian if it is missing, then runs, one after the
 # other on this machine, LAMMPS and shearbox on in.shear2d / bench/lammps-peer.toml and on
-# in.shear2d-converged / bench/lammps-peer-converged.toml, and prints for each the two
-# whole-process wall times, the particle-steps per second and the ratio LAMMPS / shearbox.
+# in.shear2d-converged / bench/lammps-peer-converged.toml (shearbox with its default scheme and
+# with LAMMPS's own, explicit, scheme), and prints for each the two whole-process wall times, the
+# particle-steps per second and the ratio LAMMPS / shearbox.
 #
 #   bench/lammps_compare.sh [--repeat N] [--shearbox BINARY] [--threads T]
 #
@@ -62,13 +63,24 @@ best_time() {
 }
 
 grains=3000
-printf "%-22s %8s %12s %12s %14s %14s %8s\n" workload steps lammps_s shearbox_s lammps_pstep_s shearbox_pstep_s ratio
+# Each workload runs shearbox twice: with its default scheme (implicit dashpots, docs/integrator.md)
+# and with the scheme LAMMPS itself uses (explicit dashpots, one visit of each contact a step),
+# which is the like-for-like comparison of cost per step. The explicit scheme is beyond its
+# guaranteed stability bound at both steps, as LAMMPS is, so it runs with
+# integrator.stability_limit = "warn". At 1e-4 s (in.shear2d) the explicit bed boils in both codes;
+# at 2.5e-5 s (converged) it comes to rest in both.
+explicit=(--set integrator.scheme=explicit --set integrator.stability_limit=warn)
+printf "%-22s %-9s %8s %12s %12s %14s %14s %8s\n" workload scheme steps lammps_s shearbox_s lammps_pstep_s shearbox_pstep_s ratio
 for pair in "in.shear2d:lammps-peer:50000" "in.shear2d-converged:lammps-peer-converged:200000"; do
   IFS=: read -r input scene steps <<< "$pair"
   t_lmp=$(cd "$work" && best_time "$lmp" -in "$peer/$input" -log "$work/$input.log" -screen none)
-  t_sb=$(best_time "$shearbox" run "$here/$scene.toml" --out "$work/$scene" --force --quiet --threads "$threads")
   ps_lmp=$(echo "$grains * $steps / $t_lmp" | bc -l)
-  ps_sb=$(echo "$grains * $steps / $t_sb" | bc -l)
-  ratio=$(echo "$t_lmp / $t_sb" | bc -l)
-  printf "%-22s %8d %12.2f %12.2f %14.3g %14.3g %8.2f\n" "$scene" "$steps" "$t_lmp" "$t_sb" "$ps_lmp" "$ps_sb" "$ratio"
+  for scheme in implicit explicit; do
+    extra=()
+    [[ "$scheme" == explicit ]] && extra=("${explicit[@]}")
+    t_sb=$(best_time "$shearbox" run "$here/$scene.toml" --out "$work/$scene-$scheme" --force --quiet --threads "$threads" "${extra[@]}")
+    ps_sb=$(echo "$grains * $steps / $t_sb" | bc -l)
+    ratio=$(echo "$t_lmp / $t_sb" | bc -l)
+    printf "%-22s %-9s %8d %12.2f %12.2f %14.3g %14.3g %8.2f\n" "$scene" "$scheme" "$steps" "$t_lmp" "$t_sb" "$ps_lmp" "$ps_sb" "$ratio"
+  done
 done

@@ -1,9 +1,11 @@
 // Cost per grain-step and memory per grain against the number of grains: a bed of N disks of
-// the paper (Table 1, dt = 1e-4 s, the default integrator settings) 60 rows deep, from a hex
+// the paper (Table 1) 60 rows deep, from a hex
 // lattice of touching disks, in a box as wide as N needs (a 1 000 000-grain bed is 16.7 m wide).
 // The bed first presses together under gravity for `warmup` steps; the next `steps` are timed.
+// The scheme is the default implicit one at the paper's step (dt = 1e-4 s), or the explicit one at
+// the converged step of the LAMMPS peer (dt = 2.5e-5 s, where it is stable with Table 1's damping).
 // Run one N per process, so that the peak resident memory is that of that bed alone:
-//   build/release/bench/scaling N [steps=200] [warmup=100]
+//   build/release/bench/scaling N [steps=200] [warmup=100] [implicit|explicit]
 // prints one line: grains, steps, seconds, particle-steps/s, ns per grain-step, peak bytes per
 // grain, sweeps per step, candidates per grain, threads. bench/scaling.sh runs the table.
 #include <sys/resource.h>
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include <omp.h>
 
@@ -21,12 +24,17 @@ using namespace shearbox;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: scaling N [steps=200] [warmup=100]\n");
+    std::fprintf(stderr, "usage: scaling N [steps=200] [warmup=100] [implicit|explicit]\n");
     return 2;
   }
   const auto n = std::size_t(std::strtoull(argv[1], nullptr, 10));
   const auto steps = std::uint64_t(argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 200);
   const auto warmup = std::uint64_t(argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 100);
+  const std::string scheme = argc > 4 ? argv[4] : "implicit";
+  if (scheme != "implicit" && scheme != "explicit") {
+    std::fprintf(stderr, "scaling: scheme '%s' is neither implicit nor explicit\n", scheme.c_str());
+    return 2;
+  }
   constexpr double kR = 0.5e-3, kRho = 1607.0;
   const std::size_t rows = std::min<std::size_t>(60, n), cols = (n + rows - 1) / rows;
   const double width = 2.0 * kR * double(cols) + kR;
@@ -42,7 +50,8 @@ int main(int argc, char** argv) {
   laws.set(0, 1, {30000, 7500, 8.70, 4.35, 0.5});
   laws.set(1, 1, {});
   WorldSettings s;
-  s.dt = 1e-4;
+  s.dt = scheme == "explicit" ? 2.5e-5 : 1e-4;
+  if (scheme == "explicit") s.integrator.scheme = Scheme::explicit_euler;
   World w(std::move(g), std::move(walls), laws, s);
   w.run(warmup);
   const std::uint64_t sweeps0 = w.solver_stats().sweeps;
@@ -54,9 +63,10 @@ int main(int argc, char** argv) {
   const double peak_bytes = double(usage.ru_maxrss) * 1024.0;
   const double grain_steps = double(n) * double(steps);
   std::printf("grains=%zu steps=%llu seconds=%.3f particle_steps_per_s=%.4g ns_per_grain_step=%.1f "
-              "peak_bytes_per_grain=%.0f sweeps_per_step=%.2f candidates_per_grain=%.2f threads=%d\n",
+              "peak_bytes_per_grain=%.0f sweeps_per_step=%.2f candidates_per_grain=%.2f threads=%d scheme=%s dt=%g\n",
               n, static_cast<unsigned long long>(steps), seconds, grain_steps / seconds, 1e9 * seconds / grain_steps,
               peak_bytes / double(n), double(w.solver_stats().sweeps - sweeps0) / double(steps),
-              double(w.pairs().size() + w.wall_contacts().size()) / double(n), omp_get_max_threads());
+              double(w.pairs().size() + w.wall_contacts().size()) / double(n), omp_get_max_threads(), scheme.c_str(),
+              w.dt());
   return 0;
 }

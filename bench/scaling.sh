@@ -18,14 +18,19 @@ while [[ $# -gt 0 ]]; do
 done
 [[ -n "$threads" ]] && export OMP_NUM_THREADS="$threads"
 # grains steps warmup: fewer timed steps for the big beds, the same warm-up (the bed presses
-# together for 100 steps, 10 ms, before the timing starts).
-for spec in "3000 1000 100" "30000 200 100" "300000 30 100" "1000000 10 100"; do
-  read -r n steps warmup <<< "$spec"
-  best=""
-  for ((r = 0; r < repeat; ++r)); do
-    line="$("$binary" "$n" "$steps" "$warmup")"
-    ns="$(sed -E 's/.*ns_per_grain_step=([0-9.]+).*/\1/' <<< "$line")"
-    if [[ -z "$best" ]] || (( $(echo "$ns < $best" | bc -l) )); then best="$ns"; best_line="$line"; fi
+# together for 100 steps before the timing starts). Each bed runs with the default implicit scheme
+# at the paper's step (1e-4 s), then with the explicit scheme at the converged step (2.5e-5 s),
+# four times as many steps for the same simulated time.
+for scheme in implicit explicit; do
+  for spec in "3000 1000 100" "30000 200 100" "300000 30 100" "1000000 10 100"; do
+    read -r n steps warmup <<< "$spec"
+    [[ "$scheme" == explicit ]] && steps=$((steps * 4))
+    best=""
+    for ((r = 0; r < repeat; ++r)); do
+      line="$("$binary" "$n" "$steps" "$warmup" "$scheme")"
+      ns="$(sed -E 's/.*ns_per_grain_step=([0-9.]+).*/\1/' <<< "$line")"
+      if [[ -z "$best" ]] || (( $(echo "$ns < $best" | bc -l) )); then best="$ns"; best_line="$line"; fi
+    done
+    echo "$best_line"
   done
-  echo "$best_line"
 done

@@ -10,7 +10,7 @@ PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, dou
           s.arm_j.data(),    s.spring_n.data(), s.spring_t.data(), s.gain_n.data(),   s.gain_t.data(),
           s.dash_n.data(),   s.dash_t.data(),   s.xi.data(),       s.law.data(),      s.active.data(),
           s.sliding.data(),  g.pos.data(),      g.vel.data(),      vel_start,         g.radius.data(),
-          g.inverse.data(),  g.material.data(), laws.data(),       static_cast<std::uint32_t>(laws.materials()),
+          g.inverse.data(),  laws.data(),
           dt,                warm_start};
 }
 
@@ -24,7 +24,6 @@ struct PairGeometry {
 };
 inline bool pair_geometry(const PairView& p, std::size_t k, PairGeometry& g) {
   const std::uint32_t i = p.i[k], j = p.j[k];
-  p.law[k] = p.material[i] * p.materials + p.material[j];
   const double dx = p.pos[j].x - p.pos[i].x, dy = p.pos[j].y - p.pos[i].y;
   const double d = std::sqrt(dx * dx + dy * dy);
   const double ri = p.radius[i], rj = p.radius[j];

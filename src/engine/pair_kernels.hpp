@@ -24,7 +24,7 @@ struct PairView {
   double* dash_n;
   double* dash_t;
   double* xi;
-  std::uint32_t* law;
+  const std::uint32_t* law;  // each pair's law, set when the list is built
   std::uint8_t* active;
   std::uint8_t* sliding;
   const Position* pos;
@@ -32,9 +32,7 @@ struct PairView {
   const Velocity* vel_start;  // velocities at the step's start, before gravity (explicit scheme)
   const double* radius;
   const InverseMass* inverse;
-  const std::uint32_t* material;
   const ContactLaw* laws;
-  std::uint32_t materials;  // the law of materials (a, b) is laws[a * materials + b]
   double dt;
   bool warm_start;          // keep the last step's dashpot forces as the first guess
 

@@ -24,13 +24,13 @@ static_assert(sizeof(ContactLaw) == 5 * sizeof(double), "laws are gathered as 5 
 
 bool avx512_available() {
   static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                                __builtin_cpu_supports("avx2");
+                                __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
   return available;
 }
 
 namespace {
 
-#define SHEARBOX_AVX512 __attribute__((target("avx512f,avx512dq,avx2")))
+#define SHEARBOX_AVX512 __attribute__((target("avx512f,avx512dq,avx2,bmi2")))
 
 SHEARBOX_AVX512 inline __m512d neg(__m512d x) { return _mm512_xor_pd(x, _mm512_set1_pd(-0.0)); }
 SHEARBOX_AVX512 inline __m512d abs(__m512d x) { return _mm512_andnot_pd(_mm512_set1_pd(-0.0), x); }
@@ -45,11 +45,18 @@ SHEARBOX_AVX512 inline __m256i load_u32(const std::uint32_t* p) {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
 }
 SHEARBOX_AVX512 inline __m256i times3(__m256i g) { return _mm256_add_epi32(g, _mm256_add_epi32(g, g)); }
-SHEARBOX_AVX512 inline __mmask8 load_mask(const std::uint8_t* bytes8) {
+// Flags are stored one byte (0 or 1) a contact; eight of them are one 64-bit word, which BMI2's
+// bit deposit and extract turn into a mask and back.
+constexpr std::uint64_t kLowBits = 0x0101010101010101ull;
+SHEARBOX_AVX512 inline std::uint64_t load_bytes(const std::uint8_t* bytes8) {
   std::uint64_t bytes;
   std::memcpy(&bytes, bytes8, 8);
-  return _mm512_test_epi64_mask(_mm512_maskz_cvtepu8_epi64(0xff, _mm_cvtsi64_si128(static_cast<long long>(bytes))),
-                                _mm512_set1_epi64(0xff));
+  return bytes;
+}
+SHEARBOX_AVX512 inline void store_bytes(std::uint8_t* bytes8, std::uint64_t bytes) { std::memcpy(bytes8, &bytes, 8); }
+SHEARBOX_AVX512 inline std::uint64_t mask_bytes(__mmask8 m) { return _pdep_u64(m, kLowBits); }
+SHEARBOX_AVX512 inline __mmask8 load_mask(const std::uint8_t* bytes8) {
+  return static_cast<__mmask8>(_pext_u64(load_bytes(bytes8), kLowBits));
 }
 
 // Gathers are slow on some processors and scatters slower, so the grains' records are read as
@@ -149,10 +156,6 @@ SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k)
   const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5);
   Geometry8 g{};
   const __m256i gi = load_u32(p.i + k), gj = load_u32(p.j + k);
-  const __m256i mi = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gi, 4);
-  const __m256i mj = _mm256_i32gather_epi32(reinterpret_cast<const int*>(p.material), gj, 4);
-  const __m256i law = _mm256_add_epi32(_mm256_mullo_epi32(mi, _mm256_set1_epi32(int(p.materials))), mj);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(p.law + k), law);
   const Pairs8 pi = load_pairs<2>(&p.pos->x, p.i + k), pj = load_pairs<2>(&p.pos->x, p.j + k);
   const __m512d dx = _mm512_sub_pd(pj.x, pi.x), dy = _mm512_sub_pd(pj.y, pi.y);
   const __m512d d = _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)));
@@ -160,10 +163,9 @@ SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k)
   const __m512d delta = _mm512_sub_pd(_mm512_add_pd(ri, rj), d);
   g.m = _mm512_cmp_pd_mask(delta, zero, _CMP_NLE_UQ);  // not (delta <= 0): touching
   const __mmask8 apart = static_cast<__mmask8>(~g.m);
-  for (unsigned l = 0; l < 8; ++l) {
-    p.active[k + l] = static_cast<std::uint8_t>(g.m >> l & 1u);
-    if (apart >> l & 1u) p.sliding[k + l] = 0;
-  }
+  const std::uint64_t touching = mask_bytes(g.m);
+  store_bytes(p.active + k, touching);
+  store_bytes(p.sliding + k, load_bytes(p.sliding + k) & touching);  // apart: no slider
   _mm512_mask_storeu_pd(p.dash_n + k, apart, zero);
   _mm512_mask_storeu_pd(p.dash_t + k, apart, zero);
   if (g.m == 0) return g;
@@ -174,7 +176,7 @@ SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k)
   g.arm_i = _mm512_sub_pd(ri, _mm512_mul_pd(half, delta));
   g.arm_j = _mm512_sub_pd(rj, _mm512_mul_pd(half, delta));
   g.q = load_inertia(p, k);
-  g.law = load_laws(p.laws, law, 0xff);
+  g.law = load_laws(p.laws, load_u32(p.law + k), 0xff);
   g.spring_n = _mm512_mul_pd(g.law.kn, delta);
   g.spring_t = _mm512_mul_pd(neg(g.law.ks), _mm512_loadu_pd(p.xi + k));
   _mm512_mask_storeu_pd(p.nx + k, g.m, g.nx);
@@ -261,8 +263,7 @@ SHEARBOX_AVX512 void explicit_pairs_avx512(const PairView& p, std::size_t begin,
     const __m512d dash_t = _mm512_sub_pd(ft, g.spring_t);
     _mm512_mask_storeu_pd(p.dash_n + k, m, dash_n);
     _mm512_mask_storeu_pd(p.dash_t + k, m, dash_t);
-    for (unsigned l = 0; l < 8; ++l)
-      if (m >> l & 1u) p.sliding[k + l] = static_cast<std::uint8_t>(slides >> l & 1u);
+    store_bytes(p.sliding + k, mask_bytes(slides & m));  // the lanes apart are 0 already
     Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
     add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, _mm512_add_pd(g.spring_n, dash_n),
                 _mm512_add_pd(g.spring_t, dash_t));
@@ -308,8 +309,8 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
     const __m512d d_n = _mm512_sub_pd(dash_n, dn0), d_t = _mm512_sub_pd(dash_t, dt0);
     _mm512_mask_storeu_pd(p.dash_n + n, m, dash_n);
     _mm512_mask_storeu_pd(p.dash_t + n, m, dash_t);
-    for (unsigned k = 0; k < 8; ++k)
-      if (m >> k & 1u) p.sliding[n + k] = static_cast<std::uint8_t>(slides >> k & 1u);
+    store_bytes(p.sliding + n, (load_bytes(p.sliding + n) & mask_bytes(static_cast<__mmask8>(~m))) |
+                                   mask_bytes(slides & m));
     add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, d_n, d_t);
     store_velocities(p.vel, p.i + n, m, a);
     store_velocities(p.vel, p.j + n, m, b);

@@ -111,6 +111,9 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
 void World::step() {
   if (force_rebuild_ || neighbors_.stale(grains_, walls_)) {
     neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_);
+    // A pair's law depends only on its grains' materials: found once a list, not every step.
+    for (std::size_t k = 0; k < pairs_.size(); ++k)
+      pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));
     force_rebuild_ = false;
   }
   vel_old_.resize(grains_.size());
