@@ -99,8 +99,9 @@ class World {
   Vec2 pair_force(std::size_t k) const;
   Vec2 wall_contact_force(std::size_t k) const;
 
-  // Forces the solver is about to act with come from the current lists; call after changing
-  // grains or walls by hand (e.g. after placing them) so that the lists are rebuilt.
+  // Forces the solver is about to act with come from the current lists (candidates, and each
+  // pair's contact law from its grains' materials); call after changing grains or walls by hand
+  // (e.g. after placing them, or giving a grain another material) so that the lists are rebuilt.
   void invalidate_neighbors() { force_rebuild_ = true; }
 
  private:
