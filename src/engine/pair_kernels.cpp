@@ -6,12 +6,17 @@ namespace shearbox {
 
 PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, double dt, bool warm_start,
                       const Velocity* vel_start) {
-  return {s.first.data(),    s.second.data(),   s.nx.data(),       s.ny.data(),       s.arm_i.data(),
-          s.arm_j.data(),    s.spring_n.data(), s.spring_t.data(), s.gain_n.data(),   s.gain_t.data(),
-          s.dash_n.data(),   s.dash_t.data(),   s.xi.data(),       s.law.data(),      s.active.data(),
-          s.sliding.data(),  g.pos.data(),      g.vel.data(),      vel_start,         g.radius.data(),
-          g.inverse.data(),  laws.data(),
-          dt,                warm_start};
+  PairView v{};
+  v.i = s.first.data(), v.j = s.second.data();
+  v.nx = s.nx.data(), v.ny = s.ny.data(), v.arm_i = s.arm_i.data(), v.arm_j = s.arm_j.data();
+  v.spring_n = s.spring_n.data(), v.spring_t = s.spring_t.data(), v.gain_n = s.gain_n.data(), v.gain_t = s.gain_t.data();
+  v.dash_n = s.dash_n.data(), v.dash_t = s.dash_t.data(), v.xi = s.xi.data(), v.law = s.law.data();
+  v.active = s.active.data(), v.sliding = s.sliding.data();
+  v.pos = g.pos.data(), v.vel = g.vel.data(), v.vel_start = vel_start;
+  v.start_approach = s.gain_n.data(), v.start_slide = s.gain_t.data();
+  v.radius = g.radius.data(), v.inverse = g.inverse.data(), v.laws = laws.data();
+  v.dt = dt, v.warm_start = warm_start;
+  return v;
 }
 
 namespace {
@@ -44,6 +49,51 @@ inline bool pair_geometry(const PairView& p, std::size_t k, PairGeometry& g) {
   return true;
 }
 
+// explicit_pairs_scalar() for pair k.
+inline void explicit_pair(const PairView& p, std::size_t k) {
+  PairGeometry g;
+  if (!pair_geometry(p, k, g)) return;
+  const std::uint32_t i = p.i[k], j = p.j[k];
+  const Relative u = relative(g.frame, p.vel_start[i], p.vel_start[j]);
+  p.start_approach[k] = u.approach, p.start_slide[k] = u.slide;
+  explicit_dashpots(g.spring_n, g.spring_t, p.laws[p.law[k]], u, {p.dash_n[k], p.dash_t[k], p.sliding[k]});
+  apply_impulse(g.frame, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
+                g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
+}
+
+// finish_pairs_scalar() for pair k, into `lane` of the sums.
+inline void finish_pair(const PairView& p, std::size_t k, std::size_t lane, FinishSums& sums, const Velocity* end_vel,
+                        const Velocity* start_vel) {
+  const double dt = p.dt;
+  const ContactLaw& law = p.laws[p.law[k]];
+  if (!p.active[k]) {
+    if (p.xi[k] != 0.0) {
+      sums.opening[lane] += 0.5 * law.ks * p.xi[k] * p.xi[k];
+      p.xi[k] = 0.0;
+    }
+    return;
+  }
+  const std::uint32_t i = p.i[k], j = p.j[k];
+  const ContactFrame f{p.nx[k], p.ny[k], p.arm_i[k], p.arm_j[k]};
+  const Relative u_new = relative(f, end_vel[i], end_vel[j]);
+  const Relative u_old = start_vel ? relative(f, start_vel[i], start_vel[j]) : Relative{p.start_approach[k], p.start_slide[k]};
+  const double approach = 0.5 * (u_new.approach + u_old.approach);
+  const double slide = 0.5 * (u_new.slide + u_old.slide);
+  const double ft = p.spring_t[k] + p.dash_t[k];
+  sums.normal[lane] += dt * p.dash_n[k] * approach;
+  const double xi_old = p.xi[k];
+  double xi = xi_old + dt * u_new.slide;
+  if (p.sliding[k]) {
+    // The slider rule: the stretch is reset so that spring plus dashpot equal the cap (see
+    // World::finish_contact(), which says what the budget books).
+    xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
+    sums.slip[lane] += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
+  } else {
+    sums.tangential[lane] += -dt * p.dash_t[k] * slide;
+  }
+  p.xi[k] = xi;
+}
+
 }  // namespace
 
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
@@ -63,14 +113,14 @@ void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) 
 }
 
 void explicit_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
-  PairGeometry g;
+  for (std::size_t k = begin; k < end; ++k) explicit_pair(p, k);
+}
+
+void explicit_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin,
+                                 FinishSums& sums) {
   for (std::size_t k = begin; k < end; ++k) {
-    if (!pair_geometry(p, k, g)) continue;
-    const std::uint32_t i = p.i[k], j = p.j[k];
-    explicit_dashpots(g.spring_n, g.spring_t, p.laws[p.law[k]], relative(g.frame, p.vel_start[i], p.vel_start[j]),
-                      {p.dash_n[k], p.dash_t[k], p.sliding[k]});
-    apply_impulse(g.frame, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
-                  g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
+    finish_pair(p, k, (k - origin) & 7u, sums, p.vel_start, nullptr);
+    explicit_pair(p, k);
   }
 }
 
@@ -102,37 +152,9 @@ EnergyLedger FinishSums::total() const {
   return e;
 }
 
-void finish_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin, FinishSums& sums) {
-  const double dt = p.dt;
-  for (std::size_t k = begin; k < end; ++k) {
-    const std::size_t lane = (k - origin) & 7u;
-    const ContactLaw& law = p.laws[p.law[k]];
-    if (!p.active[k]) {
-      if (p.xi[k] != 0.0) {
-        sums.opening[lane] += 0.5 * law.ks * p.xi[k] * p.xi[k];
-        p.xi[k] = 0.0;
-      }
-      continue;
-    }
-    const std::uint32_t i = p.i[k], j = p.j[k];
-    const ContactFrame f{p.nx[k], p.ny[k], p.arm_i[k], p.arm_j[k]};
-    const Relative u_new = relative(f, p.vel[i], p.vel[j]), u_old = relative(f, p.vel_start[i], p.vel_start[j]);
-    const double approach = 0.5 * (u_new.approach + u_old.approach);
-    const double slide = 0.5 * (u_new.slide + u_old.slide);
-    const double ft = p.spring_t[k] + p.dash_t[k];
-    sums.normal[lane] += dt * p.dash_n[k] * approach;
-    const double xi_old = p.xi[k];
-    double xi = xi_old + dt * u_new.slide;
-    if (p.sliding[k]) {
-      // The slider rule: the stretch is reset so that spring plus dashpot equal the cap (see
-      // World::finish_contact(), which says what the budget books).
-      xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
-      sums.slip[lane] += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
-    } else {
-      sums.tangential[lane] += -dt * p.dash_t[k] * slide;
-    }
-    p.xi[k] = xi;
-  }
+void finish_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin, FinishSums& sums,
+                         const Velocity* end_vel, const Velocity* start_vel) {
+  for (std::size_t k = begin; k < end; ++k) finish_pair(p, k, (k - origin) & 7u, sums, end_vel, start_vel);
 }
 
 }  // namespace shearbox

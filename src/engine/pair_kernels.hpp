@@ -30,6 +30,10 @@ struct PairView {
   const Position* pos;
   Velocity* vel;
   const Velocity* vel_start;  // velocities at the step's start, before gravity (explicit scheme)
+  // The explicit scheme keeps each contact's relative velocity at the step's start (the
+  // finishing pass needs it) in the arrays where the implicit scheme keeps its gains.
+  double* start_approach;
+  double* start_slide;
   const double* radius;
   const InverseMass* inverse;
   const ContactLaw* laws;
@@ -48,7 +52,7 @@ void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 
 // The explicit scheme's one pass over [begin, end): geometry, springs and the dashpots at the
 // step's starting velocities (vel_start), capped as the contact law says, applied as one impulse.
-// The implicit response (gain_n, gain_t) is not computed.
+// Keeps the starting relative velocities (start_approach, start_slide) for the finishing pass.
 void explicit_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 
@@ -65,11 +69,23 @@ struct FinishSums {
 };
 
 // The finishing pass over the pairs [begin, end) (World::finish_contact() for a wall contact):
-// each contact's new tangential stretch from the step's end velocities and its energy terms
-// with the velocities averaged over the step (vel_start and vel), so that dKE = dt F.v_mean.
-// A candidate that stopped touching loses the spring energy its stretch held.
-void finish_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin, FinishSums& sums);
-void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
+// each contact's new tangential stretch from the step's end velocities `end_vel` and its energy
+// terms with the relative velocities averaged over the step, so that dKE = dt F.v_mean; the
+// starting ones come from `start_vel`, or when that is null from what the explicit pass kept. A
+// candidate that stopped touching loses the spring energy its stretch held. The sums add to
+// `sums` (a run starts at lane 0).
+void finish_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin, FinishSums& sums,
+                         const Velocity* end_vel, const Velocity* start_vel);
+void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums,
+                         const Velocity* end_vel, const Velocity* start_vel);
+
+// The explicit scheme with the last step's finishing pass folded in: for each contact of
+// [begin, end), first the finish of the last step (its end velocities are this step's starting
+// ones, vel_start), then this step's pass. The same bits as finish_pairs_* then explicit_pairs_*,
+// with one visit of each contact instead of two.
+void explicit_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin,
+                                 FinishSums& sums);
+void explicit_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
 
 // True when this processor runs the AVX-512 kernels.
 bool avx512_available();

@@ -5,9 +5,10 @@
 // stays portable, and avx512_available() decides at run time whether they may be called.
 #include <immintrin.h>
 
-// GCC 12's own AVX-512 headers trip its -Wmaybe-uninitialized (their _mm512_undefined_* inputs).
+// GCC 12's own AVX-512 headers trip its -W(maybe-)uninitialized (their _mm512_undefined_* inputs).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 
 #include <cstring>
@@ -242,35 +243,112 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
   spring_pairs_scalar(p, k, end);
 }
 
-SHEARBOX_AVX512 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
+namespace {
+
+// explicit_pair() of pair_kernels.cpp for the eight pairs from k.
+SHEARBOX_AVX512 inline void explicit8(const PairView& p, std::size_t k) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
+  const Geometry8 g = pair_geometry(p, k);
+  const __mmask8 m = g.m;
+  if (m == 0) return;
+  // explicit_dashpots() at the step's starting velocities
+  const Relative8 u = relative8(load_velocities(p.vel_start, p.i + k), load_velocities(p.vel_start, p.j + k), g.nx,
+                                g.ny, g.arm_i, g.arm_j);
+  _mm512_mask_storeu_pd(p.start_approach + k, m, u.approach);
+  _mm512_mask_storeu_pd(p.start_slide + k, m, u.slide);
+  __m512d dash_n = _mm512_mul_pd(g.law.eta_n, u.approach);
+  const __mmask8 pulls = _mm512_cmp_pd_mask(_mm512_add_pd(g.spring_n, dash_n), zero, _CMP_LT_OQ);
+  dash_n = _mm512_mask_blend_pd(pulls, dash_n, neg(g.spring_n));
+  const __m512d fn = _mm512_add_pd(g.spring_n, dash_n);
+  __m512d ft = _mm512_sub_pd(g.spring_t, _mm512_mul_pd(g.law.eta_s, u.slide));
+  const __m512d cap = _mm512_mul_pd(g.law.mu, fn);
+  const __mmask8 slides = _mm512_cmp_pd_mask(abs(ft), cap, _CMP_GT_OQ);
+  ft = _mm512_mask_blend_pd(slides, ft, copysign(cap, ft));
+  const __m512d dash_t = _mm512_sub_pd(ft, g.spring_t);
+  _mm512_mask_storeu_pd(p.dash_n + k, m, dash_n);
+  _mm512_mask_storeu_pd(p.dash_t + k, m, dash_t);
+  store_bytes(p.sliding + k, mask_bytes(slides & m));  // the lanes apart are 0 already
+  Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
+  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, _mm512_add_pd(g.spring_n, dash_n),
+              _mm512_add_pd(g.spring_t, dash_t));
+  store_velocities(p.vel, p.i + k, m, a);
+  store_velocities(p.vel, p.j + k, m, b);
+}
+
+// The lane sums of finish8(), as vectors.
+struct Sums8 {
+  __m512d normal, tangential, slip, opening;
+};
+SHEARBOX_AVX512 inline Sums8 load_sums(const FinishSums& s) {
+  return {_mm512_loadu_pd(s.normal), _mm512_loadu_pd(s.tangential), _mm512_loadu_pd(s.slip), _mm512_loadu_pd(s.opening)};
+}
+SHEARBOX_AVX512 inline void store_sums(FinishSums& s, const Sums8& v) {
+  _mm512_storeu_pd(s.normal, v.normal);
+  _mm512_storeu_pd(s.tangential, v.tangential);
+  _mm512_storeu_pd(s.slip, v.slip);
+  _mm512_storeu_pd(s.opening, v.opening);
+}
+
+// finish_pair() of pair_kernels.cpp for the eight pairs from k.
+SHEARBOX_AVX512 inline void finish8(const PairView& p, std::size_t k, Sums8& sums, const Velocity* end_vel,
+                                    const Velocity* start_vel) {
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
+  const __mmask8 m = load_mask(p.active + k), sliding = load_mask(p.sliding + k);
+  const Laws8 law = load_laws(p.laws, load_u32(p.law + k), 0xff);
+  const __m512d xi_old = _mm512_loadu_pd(p.xi + k);
+  // Apart: the stretch's energy is lost.
+  const __mmask8 opened = static_cast<__mmask8>(~m) & _mm512_cmp_pd_mask(xi_old, zero, _CMP_NEQ_UQ);
+  sums.opening = _mm512_mask_add_pd(sums.opening, opened, sums.opening,
+                                    _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(half, law.ks), xi_old), xi_old));
+  _mm512_mask_storeu_pd(p.xi + k, opened, zero);
+  if (m == 0) return;
+  const __m512d nx = _mm512_loadu_pd(p.nx + k), ny = _mm512_loadu_pd(p.ny + k);
+  const __m512d arm_i = _mm512_loadu_pd(p.arm_i + k), arm_j = _mm512_loadu_pd(p.arm_j + k);
+  const Relative8 u_new =
+      relative8(load_velocities(end_vel, p.i + k), load_velocities(end_vel, p.j + k), nx, ny, arm_i, arm_j);
+  const Relative8 u_old =
+      start_vel ? relative8(load_velocities(start_vel, p.i + k), load_velocities(start_vel, p.j + k), nx, ny, arm_i, arm_j)
+                : Relative8{_mm512_loadu_pd(p.start_approach + k), _mm512_loadu_pd(p.start_slide + k)};
+  const __m512d approach = _mm512_mul_pd(half, _mm512_add_pd(u_new.approach, u_old.approach));
+  const __m512d slide = _mm512_mul_pd(half, _mm512_add_pd(u_new.slide, u_old.slide));
+  const __m512d dash_n = _mm512_loadu_pd(p.dash_n + k), dash_t = _mm512_loadu_pd(p.dash_t + k);
+  const __m512d ft = _mm512_add_pd(_mm512_loadu_pd(p.spring_t + k), dash_t);
+  sums.normal = _mm512_mask_add_pd(sums.normal, m, sums.normal, _mm512_mul_pd(_mm512_mul_pd(dt, dash_n), approach));
+  __m512d xi = _mm512_add_pd(xi_old, _mm512_mul_pd(dt, u_new.slide));
+  const __mmask8 slides = m & sliding, holds = m & static_cast<__mmask8>(~sliding);
+  if (slides) {
+    const __mmask8 springy = _mm512_cmp_pd_mask(law.ks, zero, _CMP_GT_OQ);
+    const __m512d reset = _mm512_add_pd(
+        _mm512_div_pd(neg(_mm512_add_pd(ft, _mm512_mul_pd(law.eta_s, u_new.slide))), law.ks),
+        _mm512_mul_pd(dt, u_new.slide));
+    xi = _mm512_mask_blend_pd(slides, xi, _mm512_mask_blend_pd(springy, zero, reset));
+    const __m512d loss = _mm512_sub_pd(
+        _mm512_mul_pd(_mm512_mul_pd(neg(dt), ft), slide),
+        _mm512_mul_pd(_mm512_mul_pd(half, law.ks), _mm512_sub_pd(_mm512_mul_pd(xi, xi), _mm512_mul_pd(xi_old, xi_old))));
+    sums.slip = _mm512_mask_add_pd(sums.slip, slides, sums.slip, loss);
+  }
+  sums.tangential = _mm512_mask_add_pd(sums.tangential, holds, sums.tangential,
+                                       _mm512_mul_pd(_mm512_mul_pd(neg(dt), dash_t), slide));
+  _mm512_mask_storeu_pd(p.xi + k, m, xi);
+}
+
+}  // namespace
+
+SHEARBOX_AVX512 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
+  std::size_t k = begin;
+  for (; k + 8 <= end; k += 8) explicit8(p, k);
+  explicit_pairs_scalar(p, k, end);
+}
+
+SHEARBOX_AVX512 void explicit_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums) {
+  Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    const Geometry8 g = pair_geometry(p, k);
-    const __mmask8 m = g.m;
-    if (m == 0) continue;
-    // explicit_dashpots() at the step's starting velocities
-    const Relative8 u = relative8(load_velocities(p.vel_start, p.i + k), load_velocities(p.vel_start, p.j + k), g.nx,
-                                  g.ny, g.arm_i, g.arm_j);
-    __m512d dash_n = _mm512_mul_pd(g.law.eta_n, u.approach);
-    const __mmask8 pulls = _mm512_cmp_pd_mask(_mm512_add_pd(g.spring_n, dash_n), zero, _CMP_LT_OQ);
-    dash_n = _mm512_mask_blend_pd(pulls, dash_n, neg(g.spring_n));
-    const __m512d fn = _mm512_add_pd(g.spring_n, dash_n);
-    __m512d ft = _mm512_sub_pd(g.spring_t, _mm512_mul_pd(g.law.eta_s, u.slide));
-    const __m512d cap = _mm512_mul_pd(g.law.mu, fn);
-    const __mmask8 slides = _mm512_cmp_pd_mask(abs(ft), cap, _CMP_GT_OQ);
-    ft = _mm512_mask_blend_pd(slides, ft, copysign(cap, ft));
-    const __m512d dash_t = _mm512_sub_pd(ft, g.spring_t);
-    _mm512_mask_storeu_pd(p.dash_n + k, m, dash_n);
-    _mm512_mask_storeu_pd(p.dash_t + k, m, dash_t);
-    store_bytes(p.sliding + k, mask_bytes(slides & m));  // the lanes apart are 0 already
-    Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-    add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, _mm512_add_pd(g.spring_n, dash_n),
-                _mm512_add_pd(g.spring_t, dash_t));
-    store_velocities(p.vel, p.i + k, m, a);
-    store_velocities(p.vel, p.j + k, m, b);
+    finish8(p, k, lanes, p.vel_start, nullptr);
+    explicit8(p, k);
   }
-  explicit_pairs_scalar(p, k, end);
+  store_sums(sums, lanes);
+  explicit_pairs_fused_scalar(p, k, end, begin, sums);
 }
 
 SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
@@ -324,54 +402,13 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
   return result;
 }
 
-SHEARBOX_AVX512 void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums) {
-  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
-  __m512d normal = zero, tangential = zero, slip = zero, opening = zero;
+SHEARBOX_AVX512 void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums,
+                                         const Velocity* end_vel, const Velocity* start_vel) {
+  Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
-  for (; k + 8 <= end; k += 8) {
-    const __mmask8 m = load_mask(p.active + k), sliding = load_mask(p.sliding + k);
-    const Laws8 law = load_laws(p.laws, load_u32(p.law + k), 0xff);
-    const __m512d xi_old = _mm512_loadu_pd(p.xi + k);
-    // Apart: the stretch's energy is lost.
-    const __mmask8 opened = static_cast<__mmask8>(~m) & _mm512_cmp_pd_mask(xi_old, zero, _CMP_NEQ_UQ);
-    opening = _mm512_mask_add_pd(opening, opened, opening,
-                                 _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(half, law.ks), xi_old), xi_old));
-    _mm512_mask_storeu_pd(p.xi + k, opened, zero);
-    if (m == 0) continue;
-    const __m512d nx = _mm512_loadu_pd(p.nx + k), ny = _mm512_loadu_pd(p.ny + k);
-    const __m512d arm_i = _mm512_loadu_pd(p.arm_i + k), arm_j = _mm512_loadu_pd(p.arm_j + k);
-    const Relative8 u_new =
-        relative8(load_velocities(p.vel, p.i + k), load_velocities(p.vel, p.j + k), nx, ny, arm_i, arm_j);
-    const Relative8 u_old =
-        relative8(load_velocities(p.vel_start, p.i + k), load_velocities(p.vel_start, p.j + k), nx, ny, arm_i, arm_j);
-    const __m512d approach = _mm512_mul_pd(half, _mm512_add_pd(u_new.approach, u_old.approach));
-    const __m512d slide = _mm512_mul_pd(half, _mm512_add_pd(u_new.slide, u_old.slide));
-    const __m512d dash_n = _mm512_loadu_pd(p.dash_n + k), dash_t = _mm512_loadu_pd(p.dash_t + k);
-    const __m512d ft = _mm512_add_pd(_mm512_loadu_pd(p.spring_t + k), dash_t);
-    normal = _mm512_mask_add_pd(normal, m, normal, _mm512_mul_pd(_mm512_mul_pd(dt, dash_n), approach));
-    __m512d xi = _mm512_add_pd(xi_old, _mm512_mul_pd(dt, u_new.slide));
-    const __mmask8 slides = m & sliding, holds = m & static_cast<__mmask8>(~sliding);
-    if (slides) {
-      const __mmask8 springy = _mm512_cmp_pd_mask(law.ks, zero, _CMP_GT_OQ);
-      const __m512d reset = _mm512_add_pd(
-          _mm512_div_pd(neg(_mm512_add_pd(ft, _mm512_mul_pd(law.eta_s, u_new.slide))), law.ks),
-          _mm512_mul_pd(dt, u_new.slide));
-      xi = _mm512_mask_blend_pd(slides, xi, _mm512_mask_blend_pd(springy, zero, reset));
-      const __m512d loss = _mm512_sub_pd(
-          _mm512_mul_pd(_mm512_mul_pd(neg(dt), ft), slide),
-          _mm512_mul_pd(_mm512_mul_pd(half, law.ks),
-                        _mm512_sub_pd(_mm512_mul_pd(xi, xi), _mm512_mul_pd(xi_old, xi_old))));
-      slip = _mm512_mask_add_pd(slip, slides, slip, loss);
-    }
-    tangential = _mm512_mask_add_pd(tangential, holds, tangential,
-                                    _mm512_mul_pd(_mm512_mul_pd(neg(dt), dash_t), slide));
-    _mm512_mask_storeu_pd(p.xi + k, m, xi);
-  }
-  _mm512_storeu_pd(sums.normal, normal);
-  _mm512_storeu_pd(sums.tangential, tangential);
-  _mm512_storeu_pd(sums.slip, slip);
-  _mm512_storeu_pd(sums.opening, opening);
-  finish_pairs_scalar(p, k, end, begin, sums);
+  for (; k + 8 <= end; k += 8) finish8(p, k, lanes, end_vel, start_vel);
+  store_sums(sums, lanes);
+  finish_pairs_scalar(p, k, end, begin, sums, end_vel, start_vel);
 }
 
 }  // namespace shearbox

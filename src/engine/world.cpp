@@ -69,6 +69,12 @@ std::pair<std::size_t, std::size_t> World::region_walls(int r) const {
                                  wall_contacts_.first.begin());
   return r == 0 ? std::pair{std::size_t{0}, split} : std::pair{split, wall_contacts_.size()};
 }
+// The group holding pair k.
+std::size_t World::group_of_pair(std::size_t k) const {
+  std::size_t g = 0;
+  while (g + 1 < Colouring::kGroups && k >= colouring_.pair_offsets[colouring_.group_begin[g + 1]]) ++g;
+  return g;
+}
 // The pairs of group g: regions 0 and 1, then those joining them.
 std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
   return {colouring_.pair_offsets[colouring_.group_begin[g]], colouring_.pair_offsets[colouring_.group_begin[g + 1]]};
@@ -108,8 +114,9 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
 // cache; the pairs joining the regions fall to thread 0 between barriers. Every sum is taken
 // region by region and added in a fixed order: the result does not depend on the number of
 // threads.
-void World::step() {
+void World::step(bool complete) {
   if (force_rebuild_ || neighbors_.stale(grains_, walls_)) {
+    complete_step();  // the pending finish needs the list it was computed on
     neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_);
     // A pair's law depends only on its grains' materials: found once a list, not every step.
     for (std::size_t k = 0; k < pairs_.size(); ++k)
@@ -120,6 +127,8 @@ void World::step() {
   wall_vel_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
   step_sums_ = {};
+  fused_sums_ = {};
+  finish_pairs_now_ = complete || settings_.integrator.scheme == Scheme::implicit_dashpots;
   wall_at_end_.assign(wall_contacts_.size(), 0);
   for (auto& part : wall_loads_) part.assign(walls_.size(), WallLoad{});
   if (threaded()) {
@@ -129,7 +138,17 @@ void World::step() {
   } else {
     step_passes(false);
   }
-  for (const EnergyLedger& part : step_sums_) ledger_ += part;
+  if (pairs_pending_) {  // the last step's terms, completed by this step's contact pass
+    for (std::size_t g = 0; g < Colouring::kGroups; ++g) pending_sums_[g] = fused_sums_[g].total();
+    for (const EnergyLedger& part : pending_sums_) ledger_ += part;
+    pairs_pending_ = false;
+  }
+  if (finish_pairs_now_) {
+    for (const EnergyLedger& part : step_sums_) ledger_ += part;
+  } else {
+    pending_sums_ = step_sums_;  // the walls' terms; the pairs' come with the next step
+    pairs_pending_ = true;
+  }
   bool finite = region_finite_[0] && region_finite_[1];
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     walls_[w].force = wall_loads_[0][w].force + wall_loads_[1][w].force;
@@ -146,6 +165,19 @@ void World::step() {
   time_ += settings_.dt;
   ++step_count_;
   ++stats_.steps;
+}
+
+void World::run(std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) step(s + 1 == steps);
+}
+
+// The pairs' finish of a step that left it to the next, as a pass of its own: the velocities are
+// still that step's end velocities.
+void World::complete_step() {
+  if (!pairs_pending_) return;
+  for (std::size_t g = 0; g < Colouring::kGroups; ++g) pending_sums_[g] = finish_pairs(int(g));
+  for (const EnergyLedger& part : pending_sums_) ledger_ += part;
+  pairs_pending_ = false;
 }
 
 void World::step_passes(bool team) {
@@ -180,9 +212,9 @@ void World::step_passes(bool team) {
   // Finishing reads velocities and the region's own positions; drift writes positions: each
   // thread drifts its region as soon as it has finished it.
   each_region([&](int r) {
-    step_sums_[std::size_t(r)] = finish_pairs(r);
+    if (finish_pairs_now_) step_sums_[std::size_t(r)] = finish_pairs(r);
     finish_walls(r);
-    if (r == 0) step_sums_[2] = finish_pairs(2);
+    if (r == 0 && finish_pairs_now_) step_sums_[2] = finish_pairs(2);
     drift(r);
   });
 }
@@ -351,14 +383,25 @@ void World::solve_dashpots_implicit(bool team) {
 }
 
 // The explicit scheme in one pass: each contact's geometry and springs at x_n and its dashpots at
-// v_n (the velocities of the step's start), applied as one impulse.
+// v_n (the velocities of the step's start), applied as one impulse. When the last step left its
+// pairs' finish pending, each pair is finished first in the same visit (its end velocities are
+// this step's v_n), into that step's sums, group by group.
 void World::apply_forces_explicit(bool team) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, false, vel_old_.data());
   const bool vector = settings_.integrator.vector_kernel && avx512_available();
+  const bool fused = pairs_pending_;
   auto pair_run = [&](std::size_t begin, std::size_t end) {
-    if (vector) {
+    if (begin == end) return 0.0;  // a colour of wall contacts only: no pair, no group of its own
+    if (fused) {
+      FinishSums& sums = fused_sums_[group_of_pair(begin)];
+      if (vector) {
+        explicit_pairs_fused_avx512(view, begin, end, sums);
+      } else {
+        explicit_pairs_fused_scalar(view, begin, end, begin, sums);
+      }
+    } else if (vector) {
       explicit_pairs_avx512(view, begin, end);
     } else {
       explicit_pairs_scalar(view, begin, end);
@@ -415,14 +458,20 @@ void World::finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, 
   s.xi[k] = xi;
 }
 
+// A group's pairs colour by colour, as the fused pass visits them, so that both sum alike. The
+// implicit scheme takes the starting velocities from v_n, the explicit one from what its pass kept.
 EnergyLedger World::finish_pairs(int group) {
-  const auto [begin, end] = group_pairs(group);
   const PairView view = PairView::of(pairs_, grains_, laws_, settings_.dt, false, vel_old_.data());
+  const Velocity* start = settings_.integrator.scheme == Scheme::implicit_dashpots ? vel_old_.data() : nullptr;
+  const bool vector = settings_.integrator.vector_kernel && avx512_available();
   FinishSums sums;
-  if (settings_.integrator.vector_kernel && avx512_available()) {
-    finish_pairs_avx512(view, begin, end, sums);
-  } else {
-    finish_pairs_scalar(view, begin, end, begin, sums);
+  for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c) {
+    const std::size_t begin = colouring_.pair_offsets[c], end = colouring_.pair_offsets[c + 1];
+    if (vector) {
+      finish_pairs_avx512(view, begin, end, sums, grains_.vel.data(), start);
+    } else {
+      finish_pairs_scalar(view, begin, end, begin, sums, grains_.vel.data(), start);
+    }
   }
   return sums.total();
 }

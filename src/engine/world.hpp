@@ -20,6 +20,7 @@
 #include "engine/energy.hpp"
 #include "engine/grains.hpp"
 #include "engine/neighbor.hpp"
+#include "engine/pair_kernels.hpp"
 #include "engine/walls.hpp"
 
 namespace shearbox {
@@ -58,10 +59,17 @@ class World {
  public:
   World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings settings);
 
-  void step();
-  void run(std::uint64_t steps) {
-    for (std::uint64_t s = 0; s < steps; ++s) step();
-  }
+  // One step. With complete = false the explicit scheme leaves the pairs' finishing pass (their
+  // new stretches and energy terms) to the next step's contact pass, which does it in the same
+  // visit of each pair, to the same bits; until then ledger(), elastic_energy() and the stretches
+  // lag this step. Positions, velocities, forces and the walls' loads never lag. The implicit
+  // scheme always completes.
+  void step(bool complete = true);
+  // `steps` steps, each one's finish folded into the next; complete after the last.
+  void run(std::uint64_t steps);
+  // Does the pending finish, if a step left one; then everything is up to date.
+  void complete_step();
+  bool step_complete() const { return !pairs_pending_; }
 
   double time() const { return time_; }
   // True when the last step left every grain's position, velocity and spin and every wall's load
@@ -123,6 +131,7 @@ class World {
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   std::pair<std::size_t, std::size_t> region_grains(int region) const;
   std::pair<std::size_t, std::size_t> group_pairs(int group) const;
+  std::size_t group_of_pair(std::size_t k) const;
   std::pair<std::size_t, std::size_t> region_walls(int region) const;
   bool threaded() const;
 
@@ -139,6 +148,12 @@ class World {
   // This step's energy terms: pairs of regions 0 and 1, joining pairs, wall contacts of regions 0
   // and 1; and the loads each region's wall contacts put on the walls (summed after the step).
   std::array<EnergyLedger, 5> step_sums_;
+  // A step whose pairs' finish is pending: its terms wait in pending_sums_ (the walls' at once, the
+  // pairs' from the next step's contact pass, which sums them group by group in fused_sums_).
+  bool finish_pairs_now_ = true;
+  bool pairs_pending_ = false;
+  std::array<EnergyLedger, 5> pending_sums_;
+  std::array<FinishSums, Colouring::kGroups> fused_sums_;
   struct WallLoad {
     Vec2 force;
     double torque = 0.0;

@@ -149,7 +149,11 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   w.force_rebuild_ = in.get_bool();
 }
 
-void save_world_state(ByteWriter& out, const World& world) { WorldStateAccess::save(out, world); }
+void save_world_state(ByteWriter& out, const World& world) {
+  if (!world.step_complete())
+    throw std::logic_error("save_world_state: the last step's finish is pending (call World::complete_step first)");
+  WorldStateAccess::save(out, world);
+}
 void load_world_state(ByteReader& in, World& world) { WorldStateAccess::load(in, world); }
 
 }  // namespace shearbox

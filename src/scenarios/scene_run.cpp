@@ -117,7 +117,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
     }
     const std::uint64_t n = stage_steps(stage, dt);
     for (std::uint64_t k = resumed_here ? first_k : 0; k < n; ++k) {
-      world.step();
+      // The energy ledger and the stretches are read only at a record and at the stage's end:
+      // other steps may leave their finish to the next one (World::step).
+      world.step((step + 1) % record_every == 0 || k + 1 == n);
       guard.after_step(world);
       ++step;
       ++in_interval;

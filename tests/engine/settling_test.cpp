@@ -99,7 +99,12 @@ TEST(Settling, PaperStepAndConvergedStepAgreeOnPackingAndContacts) {
   EXPECT_NEAR(z_coarse, z_fine, 0.03 * z_fine);
 }
 
-std::vector<Position> run_threads(int threads, Scheme scheme = Scheme::implicit_dashpots) {
+struct ThreadRun {
+  std::vector<Position> positions;  // by grain id
+  EnergyLedger ledger;
+};
+
+ThreadRun run_threads(int threads, Scheme scheme = Scheme::implicit_dashpots) {
   omp_set_num_threads(threads);
   // Large enough that the parallel loops are taken (kParallelThreshold items). The explicit
   // scheme needs a step within its damping limit.
@@ -110,22 +115,50 @@ std::vector<Position> run_threads(int threads, Scheme scheme = Scheme::implicit_
   w.run(300);
   EXPECT_GT(w.pairs().size(), 2000u);  // the contact passes are shared by two threads from 2 000 (world.cpp)
   omp_set_num_threads(omp_get_num_procs());
-  std::vector<Position> out(w.grains().size());
-  for (std::size_t i = 0; i < w.grains().size(); ++i) out[w.grains().id[i]] = w.grains().pos[i];
+  ThreadRun out{std::vector<Position>(w.grains().size()), w.ledger()};
+  for (std::size_t i = 0; i < w.grains().size(); ++i) out.positions[w.grains().id[i]] = w.grains().pos[i];
   return out;
 }
 
+bool same_ledger(const EnergyLedger& a, const EnergyLedger& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same_run(const ThreadRun& a, const ThreadRun& b) {
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(Position)));
+  EXPECT_TRUE(same_ledger(a.ledger, b.ledger));
+}
+
 TEST(Determinism, SameRunGivesBitIdenticalResultsOnOneAndTwoThreads) {
-  const std::vector<Position> one = run_threads(1), again = run_threads(1), two = run_threads(2);
-  ASSERT_EQ(one.size(), two.size());
-  EXPECT_EQ(0, std::memcmp(one.data(), again.data(), one.size() * sizeof(Position)));
-  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Position)));
+  const ThreadRun one = run_threads(1), again = run_threads(1), two = run_threads(2);
+  expect_same_run(one, again);
+  expect_same_run(one, two);
 }
 
 TEST(Determinism, ExplicitSchemeGivesBitIdenticalResultsOnOneAndTwoThreads) {
-  const std::vector<Position> one = run_threads(1, Scheme::explicit_euler), two = run_threads(2, Scheme::explicit_euler);
-  ASSERT_EQ(one.size(), two.size());
-  EXPECT_EQ(0, std::memcmp(one.data(), two.data(), one.size() * sizeof(Position)));
+  expect_same_run(run_threads(1, Scheme::explicit_euler), run_threads(2, Scheme::explicit_euler));
+}
+
+// The LAMMPS peer's start (bench/lammps-peer-converged.toml): a square lattice 1.2 mm apart falls
+// onto the floor and its rows collapse, so the grains along the walls get colours of wall
+// contacts only, and the two threads fold each step's finish into the next (World::run).
+ThreadRun run_collapsing_lattice(int threads) {
+  omp_set_num_threads(threads);
+  Grains g;
+  Random rng(1);
+  add_lattice_grains(g, LatticeKind::square, {0.6e-3, 0.6e-3}, 1.2e-3, 50, 60, {kRadius, 0.0}, kDensity, 0, rng);
+  WorldSettings s = settings(2.5e-5, {0.0, -9.81});
+  s.integrator.scheme = Scheme::explicit_euler;
+  World w(std::move(g), box(0.06, 0.12), paper_laws(), s);
+  w.run(2400);
+  EXPECT_GT(w.pairs().size(), 2000u);
+  omp_set_num_threads(omp_get_num_procs());
+  ThreadRun out{std::vector<Position>(w.grains().size()), w.ledger()};
+  for (std::size_t i = 0; i < w.grains().size(); ++i) out.positions[w.grains().id[i]] = w.grains().pos[i];
+  return out;
+}
+
+TEST(Determinism, CollapsingLatticeGivesTheSameLedgerOnOneAndTwoThreads) {
+  expect_same_run(run_collapsing_lattice(1), run_collapsing_lattice(2));
 }
 
 // Two grain materials (so that neighbouring contacts follow different laws) and a spread of
@@ -150,8 +183,6 @@ World mixed_bed(Scheme scheme = Scheme::implicit_dashpots) {
   s.integrator.scheme = scheme;
   return World(std::move(g), std::move(walls), laws, s);
 }
-
-bool same_ledger(const EnergyLedger& a, const EnergyLedger& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 TEST(Determinism, VectorSweepKernelGivesTheScalarLoopsBits) {
   if (!avx512_available()) GTEST_SKIP() << "this processor has no AVX-512: only the scalar loop runs here";
@@ -195,6 +226,36 @@ TEST(Determinism, ExplicitVectorKernelGivesTheScalarLoopsBits) {
   EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
   EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
   EXPECT_TRUE(same_ledger(vector.ledger(), scalar.ledger()));
+}
+
+// World::run folds each step's finishing pass into the next step's contact pass (explicit
+// scheme); stepping one complete step at a time must give the same bits, ledger and stretches
+// included, with the vector kernels and with the scalar loops.
+TEST(Determinism, FoldedFinishGivesTheBitsOfCompleteSteps) {
+  for (bool vector : {true, false}) {
+    World folded = mixed_bed(Scheme::explicit_euler), stepped = mixed_bed(Scheme::explicit_euler);
+    for (World* w : {&folded, &stepped}) {
+      IntegratorSettings s = w->settings().integrator;
+      s.vector_kernel = vector;
+      w->set_integrator(s);
+    }
+    std::uint64_t rebuilds_between = 0;
+    for (int block = 0; block < 4; ++block) {
+      const std::uint64_t before = folded.neighbor_list().rebuilds();
+      folded.run(2500);
+      for (int k = 0; k < 2500; ++k) stepped.step();
+      rebuilds_between += folded.neighbor_list().rebuilds() - before;
+      EXPECT_TRUE(folded.step_complete());
+    }
+    EXPECT_GT(rebuilds_between, 0u);  // a rebuild completed a pending step on the way
+    const Grains &a = folded.grains(), &b = stepped.grains();
+    EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position))) << "vector " << vector;
+    EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity))) << "vector " << vector;
+    EXPECT_TRUE(same_ledger(folded.ledger(), stepped.ledger())) << "vector " << vector;
+    ASSERT_EQ(folded.pairs().size(), stepped.pairs().size());
+    EXPECT_EQ(folded.pairs().xi, stepped.pairs().xi) << "vector " << vector;
+    EXPECT_GT(folded.ledger().dissipated(), 0.0);
+  }
 }
 
 }  // namespace
