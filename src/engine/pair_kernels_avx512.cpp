@@ -145,15 +145,14 @@ SHEARBOX_AVX512 inline void add_impulse(Velocities8& i, Velocities8& j, __m512d 
 
 namespace {
 
-// pair_geometry() of pair_kernels.cpp for eight pairs: marks them active or apart, and for those
-// touching (mask m) stores their frame and springs.
+// pair_geometry() of pair_kernels.cpp for eight pairs, given their laws and stretches: marks them
+// active or apart, and for those touching (mask m) stores their frame and springs.
 struct Geometry8 {
   __mmask8 m;
   __m512d nx, ny, arm_i, arm_j, spring_n, spring_t;
   Inertia8 q;
-  Laws8 law;
 };
-SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k) {
+SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k, const Laws8& law, __m512d xi) {
   const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5);
   Geometry8 g{};
   const __m256i gi = load_u32(p.i + k), gj = load_u32(p.j + k);
@@ -177,9 +176,8 @@ SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k)
   g.arm_i = _mm512_sub_pd(ri, _mm512_mul_pd(half, delta));
   g.arm_j = _mm512_sub_pd(rj, _mm512_mul_pd(half, delta));
   g.q = load_inertia(p, k);
-  g.law = load_laws(p.laws, load_u32(p.law + k), 0xff);
-  g.spring_n = _mm512_mul_pd(g.law.kn, delta);
-  g.spring_t = _mm512_mul_pd(neg(g.law.ks), _mm512_loadu_pd(p.xi + k));
+  g.spring_n = _mm512_mul_pd(law.kn, delta);
+  g.spring_t = _mm512_mul_pd(neg(law.ks), xi);
   _mm512_mask_storeu_pd(p.nx + k, g.m, g.nx);
   _mm512_mask_storeu_pd(p.ny + k, g.m, g.ny);
   _mm512_mask_storeu_pd(p.arm_i + k, g.m, g.arm_i);
@@ -210,11 +208,14 @@ SHEARBOX_AVX512 inline __m512d copysign(__m512d magnitude, __m512d sign_of) {
 
 }  // namespace
 
+SHEARBOX_AVX512 inline Laws8 laws_of(const PairView& p, std::size_t k) { return load_laws(p.laws, load_u32(p.law + k), 0xff); }
+
 SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    const Geometry8 g = pair_geometry(p, k);
+    const Laws8 law = laws_of(p, k);
+    const Geometry8 g = pair_geometry(p, k, law, _mm512_loadu_pd(p.xi + k));
     const __mmask8 m = g.m;
     if (m == 0) continue;
     const Inertia8& q = g.q;
@@ -222,8 +223,8 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
     const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(g.arm_i, g.arm_i), q.ii)),
                                       _mm512_mul_pd(_mm512_mul_pd(g.arm_j, g.arm_j), q.ji));
     // implicit_gains()
-    const __m512d gain_n = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, g.law.eta_n), w_n)));
-    const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, g.law.eta_s), w_t)));
+    const __m512d gain_n = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, law.eta_n), w_n)));
+    const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, law.eta_s), w_t)));
     _mm512_mask_storeu_pd(p.gain_n + k, m, gain_n);
     _mm512_mask_storeu_pd(p.gain_t + k, m, gain_t);
     __m512d dn = zero, dt0 = zero;
@@ -245,23 +246,24 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
 
 namespace {
 
-// explicit_pair() of pair_kernels.cpp for the eight pairs from k.
-SHEARBOX_AVX512 inline void explicit8(const PairView& p, std::size_t k) {
+// explicit_pair() of pair_kernels.cpp for the eight pairs from k, given their laws, stretches and
+// starting velocities (both sides).
+SHEARBOX_AVX512 inline void explicit8(const PairView& p, std::size_t k, const Laws8& law, __m512d xi,
+                                      const Velocities8& start_i, const Velocities8& start_j) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
-  const Geometry8 g = pair_geometry(p, k);
+  const Geometry8 g = pair_geometry(p, k, law, xi);
   const __mmask8 m = g.m;
   if (m == 0) return;
   // explicit_dashpots() at the step's starting velocities
-  const Relative8 u = relative8(load_velocities(p.vel_start, p.i + k), load_velocities(p.vel_start, p.j + k), g.nx,
-                                g.ny, g.arm_i, g.arm_j);
+  const Relative8 u = relative8(start_i, start_j, g.nx, g.ny, g.arm_i, g.arm_j);
   _mm512_mask_storeu_pd(p.start_approach + k, m, u.approach);
   _mm512_mask_storeu_pd(p.start_slide + k, m, u.slide);
-  __m512d dash_n = _mm512_mul_pd(g.law.eta_n, u.approach);
+  __m512d dash_n = _mm512_mul_pd(law.eta_n, u.approach);
   const __mmask8 pulls = _mm512_cmp_pd_mask(_mm512_add_pd(g.spring_n, dash_n), zero, _CMP_LT_OQ);
   dash_n = _mm512_mask_blend_pd(pulls, dash_n, neg(g.spring_n));
   const __m512d fn = _mm512_add_pd(g.spring_n, dash_n);
-  __m512d ft = _mm512_sub_pd(g.spring_t, _mm512_mul_pd(g.law.eta_s, u.slide));
-  const __m512d cap = _mm512_mul_pd(g.law.mu, fn);
+  __m512d ft = _mm512_sub_pd(g.spring_t, _mm512_mul_pd(law.eta_s, u.slide));
+  const __m512d cap = _mm512_mul_pd(law.mu, fn);
   const __mmask8 slides = _mm512_cmp_pd_mask(abs(ft), cap, _CMP_GT_OQ);
   ft = _mm512_mask_blend_pd(slides, ft, copysign(cap, ft));
   const __m512d dash_t = _mm512_sub_pd(ft, g.spring_t);
@@ -289,23 +291,22 @@ SHEARBOX_AVX512 inline void store_sums(FinishSums& s, const Sums8& v) {
   _mm512_storeu_pd(s.opening, v.opening);
 }
 
-// finish_pair() of pair_kernels.cpp for the eight pairs from k.
-SHEARBOX_AVX512 inline void finish8(const PairView& p, std::size_t k, Sums8& sums, const Velocity* end_vel,
-                                    const Velocity* start_vel) {
+// finish_pair() of pair_kernels.cpp for the eight pairs from k, given their laws and end
+// velocities (both sides); returns their new stretches.
+SHEARBOX_AVX512 inline __m512d finish8(const PairView& p, std::size_t k, const Laws8& law, Sums8& sums,
+                                       const Velocities8& end_i, const Velocities8& end_j, const Velocity* start_vel) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
   const __mmask8 m = load_mask(p.active + k), sliding = load_mask(p.sliding + k);
-  const Laws8 law = load_laws(p.laws, load_u32(p.law + k), 0xff);
   const __m512d xi_old = _mm512_loadu_pd(p.xi + k);
   // Apart: the stretch's energy is lost.
   const __mmask8 opened = static_cast<__mmask8>(~m) & _mm512_cmp_pd_mask(xi_old, zero, _CMP_NEQ_UQ);
   sums.opening = _mm512_mask_add_pd(sums.opening, opened, sums.opening,
                                     _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(half, law.ks), xi_old), xi_old));
   _mm512_mask_storeu_pd(p.xi + k, opened, zero);
-  if (m == 0) return;
+  if (m == 0) return _mm512_mask_blend_pd(opened, xi_old, zero);
   const __m512d nx = _mm512_loadu_pd(p.nx + k), ny = _mm512_loadu_pd(p.ny + k);
   const __m512d arm_i = _mm512_loadu_pd(p.arm_i + k), arm_j = _mm512_loadu_pd(p.arm_j + k);
-  const Relative8 u_new =
-      relative8(load_velocities(end_vel, p.i + k), load_velocities(end_vel, p.j + k), nx, ny, arm_i, arm_j);
+  const Relative8 u_new = relative8(end_i, end_j, nx, ny, arm_i, arm_j);
   const Relative8 u_old =
       start_vel ? relative8(load_velocities(start_vel, p.i + k), load_velocities(start_vel, p.j + k), nx, ny, arm_i, arm_j)
                 : Relative8{_mm512_loadu_pd(p.start_approach + k), _mm512_loadu_pd(p.start_slide + k)};
@@ -330,13 +331,16 @@ SHEARBOX_AVX512 inline void finish8(const PairView& p, std::size_t k, Sums8& sum
   sums.tangential = _mm512_mask_add_pd(sums.tangential, holds, sums.tangential,
                                        _mm512_mul_pd(_mm512_mul_pd(neg(dt), dash_t), slide));
   _mm512_mask_storeu_pd(p.xi + k, m, xi);
+  return _mm512_mask_blend_pd(m, _mm512_mask_blend_pd(opened, xi_old, zero), xi);
 }
 
 }  // namespace
 
 SHEARBOX_AVX512 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
   std::size_t k = begin;
-  for (; k + 8 <= end; k += 8) explicit8(p, k);
+  for (; k + 8 <= end; k += 8)
+    explicit8(p, k, laws_of(p, k), _mm512_loadu_pd(p.xi + k), load_velocities(p.vel_start, p.i + k),
+              load_velocities(p.vel_start, p.j + k));
   explicit_pairs_scalar(p, k, end);
 }
 
@@ -344,8 +348,11 @@ SHEARBOX_AVX512 void explicit_pairs_fused_avx512(const PairView& p, std::size_t 
   Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    finish8(p, k, lanes, p.vel_start, nullptr);
-    explicit8(p, k);
+    // The last step's end velocities are this step's starting ones: read once for both halves.
+    const Laws8 law = laws_of(p, k);
+    const Velocities8 a = load_velocities(p.vel_start, p.i + k), b = load_velocities(p.vel_start, p.j + k);
+    const __m512d xi = finish8(p, k, law, lanes, a, b, nullptr);
+    explicit8(p, k, law, xi, a, b);
   }
   store_sums(sums, lanes);
   explicit_pairs_fused_scalar(p, k, end, begin, sums);
@@ -406,7 +413,8 @@ SHEARBOX_AVX512 void finish_pairs_avx512(const PairView& p, std::size_t begin, s
                                          const Velocity* end_vel, const Velocity* start_vel) {
   Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
-  for (; k + 8 <= end; k += 8) finish8(p, k, lanes, end_vel, start_vel);
+  for (; k + 8 <= end; k += 8)
+    finish8(p, k, laws_of(p, k), lanes, load_velocities(end_vel, p.i + k), load_velocities(end_vel, p.j + k), start_vel);
   store_sums(sums, lanes);
   finish_pairs_scalar(p, k, end, begin, sums, end_vel, start_vel);
 }
