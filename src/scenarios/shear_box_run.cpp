@@ -215,11 +215,12 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     const std::uint64_t n = stage_steps(stage, dt);
     for (std::uint64_t k = resumed_here ? first_k + 1 : 1; k <= n; ++k) {
       if (stage.name == "loading") lid.drive(world, true);
-      world.step();
+      const bool boundary = k % every_time == 0 || k == n;
+      // Between records nothing reads the ledger or the stretches (World::step).
+      world.step(boundary);
       guard.after_step(world);
       probes.after_step(world);
       ++step;
-      const bool boundary = k % every_time == 0 || k == n;
       if (boundary) series.row(probes.row(world, stage.name, 0.0));
       progress.update(stage.name, world.time(), step);
       if (boundary) at_record(s, k, false);
@@ -251,11 +252,11 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   const auto every_shift = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_displacement / step_shift)));
   for (std::uint64_t k = shear_started ? first_k + 1 : 1; k <= shear_steps; ++k) {
     lid.drive(world, spec.lid.mode == LidSpec::Mode::stress);
-    world.step();
+    const bool boundary = k % every_shift == 0 || k == shear_steps;
+    world.step(boundary || snapshot_steps.count(k) > 0);
     guard.after_step(world);
     probes.after_step(world);
     ++step;
-    const bool boundary = k % every_shift == 0 || k == shear_steps;
     if (boundary) {
       const double d = shear_displacement();
       series.row(probes.row(world, "shear", d));
