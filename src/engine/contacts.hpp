@@ -25,8 +25,10 @@ struct ContactSet {
   std::vector<double> arm_j;          // same for grain j (0 for a wall)
   std::vector<double> spring_n;       // kn*delta, N/m: repulsive normal spring force
   std::vector<double> spring_t;       // -ks*xi, N/m: tangential spring force on i along t
-  std::vector<double> gain_n;         // 1/(1 + dt*eta_n*W_n): the pair's implicit normal response
-  std::vector<double> gain_t;         // 1/(1 + dt*eta_s*W_t)
+  // The scheme's own: implicit, the pair's response 1/(1 + dt*eta_n*W_n) and 1/(1 + dt*eta_s*W_t);
+  // explicit, the approach and slide velocities (m/s) at the step's start, for the finish.
+  std::vector<double> gain_n;
+  std::vector<double> gain_t;
   std::vector<std::uint32_t> law;     // index into the contact-law table
   std::vector<std::uint8_t> active;   // overlapping this step
   std::vector<std::uint8_t> sliding;  // the slider holds |Ft| = mu*Fn this step

@@ -78,8 +78,12 @@ class World {
   std::uint64_t step_count() const { return step_count_; }
   double dt() const { return settings_.dt; }
   const WorldSettings& settings() const { return settings_; }
-  // Between steps only; the scheme's choices take effect from the next step.
-  void set_integrator(const IntegratorSettings& s) { settings_.integrator = s; }
+  // Between steps only; the scheme's choices take effect from the next step (a pending finish is
+  // done first, by the scheme that left it).
+  void set_integrator(const IntegratorSettings& s) {
+    complete_step();
+    settings_.integrator = s;
+  }
 
   Grains& grains() { return grains_; }
   const Grains& grains() const { return grains_; }
