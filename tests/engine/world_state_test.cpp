@@ -54,6 +54,35 @@ TEST(WorldState, RoundTripStepsBitIdentically) {
   EXPECT_EQ(sa.data(), sb.data());
 }
 
+// A step that left its finish to the next is not a state to save: the ledger and the stretches
+// lag it. Completing it makes the same state as stepping completely.
+TEST(WorldState, PendingFinishIsCompletedBeforeSaving) {
+  auto explicit_bed = [] {
+    World w = make_bed();
+    IntegratorSettings s = w.settings().integrator;
+    s.scheme = Scheme::explicit_euler;
+    w.set_integrator(s);
+    return w;
+  };
+  World folded = explicit_bed(), stepped = explicit_bed();
+  for (int k = 0; k < 50; ++k) folded.step(false), stepped.step();
+  EXPECT_TRUE(stepped.last_step_finite());
+  EXPECT_GT(stepped.ledger().dissipated(), 0.0);
+  ByteWriter refused;
+  EXPECT_THROW(save_world_state(refused, folded), std::logic_error);
+  folded.complete_step();
+  ByteWriter a, b;
+  save_world_state(a, folded);
+  save_world_state(b, stepped);
+  EXPECT_EQ(a.data(), b.data());
+  // Switching the scheme completes it too.
+  folded.step(false);
+  stepped.step();
+  folded.set_integrator(IntegratorSettings{});
+  EXPECT_TRUE(folded.step_complete());
+  EXPECT_EQ(0, std::memcmp(&folded.ledger(), &stepped.ledger(), sizeof(EnergyLedger)));
+}
+
 TEST(WorldState, TruncatedDataThrows) {
   World a = make_bed();
   a.run(10);
