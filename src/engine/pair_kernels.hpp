@@ -1,10 +1,11 @@
 #pragma once
-// The two hot loops of a step over a run of one colour's grain pairs: the spring pass (contact
-// geometry at x_n, springs and warm-started dashpot forces as impulses) and the Gauss-Seidel
-// sweep of the implicit dashpots. No grain appears twice in a colour, so the pairs of a run are
-// independent and may be handled eight at a time; the vector kernels (AVX-512, used where the
-// processor has it) repeat the scalar arithmetic of contact_solve.hpp operation for operation
-// and give the same bits.
+// The hot loops of a step over a run of one colour's grain pairs: the implicit scheme's spring
+// pass (contact geometry at x_n, springs and warm-started dashpot forces as impulses) and its
+// Gauss-Seidel sweep of the dashpots; the explicit scheme's one pass (with, when the last step
+// left it, that step's finish folded in); and the finishing pass of both. No grain appears twice
+// in a colour, so the pairs of a run are independent and may be handled eight at a time; the
+// vector kernels (AVX-512, used where the processor has it) repeat the scalar arithmetic of
+// contact_solve.hpp operation for operation and give the same bits.
 #include <cstddef>
 #include <cstdint>
 
