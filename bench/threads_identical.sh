@@ -1,24 +1,33 @@
 #!/usr/bin/env bash
-# Runs bench/threads-check.toml (25 200 grains, 20 steps) with 1 and with 2 threads and checks
-# that every CSV output is byte-identical (the engine promises results independent of the
-# number of threads: fixed colour order, fixed-block reductions).
+# Runs bench/threads-check.toml (25 200 grains) with 1 and with 2 threads and checks that every
+# CSV output is byte-identical (the engine promises results independent of the number of
+# threads: fixed colour order, fixed-block reductions). Twice: as the file says (the implicit
+# scheme, 20 steps, every one recorded), and with the explicit scheme at 2.5e-5 s recorded every
+# 20 steps, so that the steps in between fold their finish into the next (World::step).
 #   bench/threads_identical.sh [SHEARBOX_BINARY]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 shearbox="${1:-$here/../build/release/shearbox}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-for t in 1 2; do
-  "$shearbox" run "$here/threads-check.toml" --out "$work/t$t" --force --quiet --threads "$t" > /dev/null
-done
+explicit=(--set integrator.scheme=explicit --set integrator.stability_limit=warn --set simulation.time_step=2.5e-5
+          --set output.interval=5e-4)
 status=0
-for f in "$work"/t1/*.csv; do
-  name="$(basename "$f")"
-  if cmp -s "$f" "$work/t2/$name"; then
-    echo "identical: $name ($(wc -l < "$f") lines)"
-  else
-    echo "DIFFERENT: $name with 1 and 2 threads"; cmp "$f" "$work/t2/$name" || true; status=1
-  fi
+for variant in implicit explicit; do
+  extra=()
+  [[ "$variant" == explicit ]] && extra=("${explicit[@]}")
+  for t in 1 2; do
+    "$shearbox" run "$here/threads-check.toml" --out "$work/$variant-t$t" --force --quiet --threads "$t" "${extra[@]}" \
+      > "$work/$variant-t$t.log" 2>&1 || { cat "$work/$variant-t$t.log"; exit 1; }
+  done
+  for f in "$work/$variant-t1"/*.csv; do
+    name="$(basename "$f")"
+    if cmp -s "$f" "$work/$variant-t2/$name"; then
+      echo "identical ($variant): $name ($(wc -l < "$f") lines)"
+    else
+      echo "DIFFERENT ($variant): $name with 1 and 2 threads"; cmp "$f" "$work/$variant-t2/$name" || true; status=1
+    fi
+  done
+  [[ -f "$work/$variant-t1/trajectories.csv" ]] || { echo "no trajectories.csv written ($variant)"; status=1; }
 done
-[[ -f "$work/t1/trajectories.csv" ]] || { echo "no trajectories.csv written"; status=1; }
 exit $status
