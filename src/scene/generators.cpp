@@ -14,16 +14,19 @@ std::size_t add_random_grains(Grains& grains, const Walls& walls, Region region,
   const double r_big = radius.radius * (1.0 + radius.spread);
   double cell = 2.0 * r_big;
   for (double r : grains.radius) cell = std::max(cell, 2.0 * r);
-  auto key = [&](double x, double y) {
-    return (std::int64_t(std::floor(x / cell)) << 32) ^ (std::int64_t(std::floor(y / cell)) & 0xffffffff);
-  };
+  // A scene the reader has already refused may still get here with a radius of zero or below;
+  // nothing can be placed then, and the grid below needs a cell above zero.
+  if (!(cell > 0.0) || !std::isfinite(cell)) return 0;
+  // Cell index of a coordinate, clamped so that any finite or infinite value converts safely.
+  auto cell_of = [&](double v) { return std::int64_t(std::clamp(std::floor(v / cell), -1e9, 1e9)); };
+  auto key = [&](double x, double y) { return (cell_of(x) << 32) ^ (cell_of(y) & 0xffffffff); };
   std::unordered_multimap<std::int64_t, std::uint32_t> grid;
   for (std::size_t i = 0; i < grains.size(); ++i) grid.emplace(key(grains.pos[i].x, grains.pos[i].y), std::uint32_t(i));
 
   auto fits = [&](double x, double y, double r) {
     for (const Wall& w : walls)
       if (closest_on_segment({x, y}, w.a, w.b).distance2 < r * r) return false;
-    const auto cx = std::int64_t(std::floor(x / cell)), cy = std::int64_t(std::floor(y / cell));
+    const std::int64_t cx = cell_of(x), cy = cell_of(y);
     for (std::int64_t dy = -1; dy <= 1; ++dy)
       for (std::int64_t dx = -1; dx <= 1; ++dx) {
         const auto range = grid.equal_range(((cx + dx) << 32) ^ ((cy + dy) & 0xffffffff));

@@ -163,6 +163,9 @@ const std::vector<BadInput> rows = {
      {"'simulation.time_step': is beyond the stability limit", "explicit dashpots",
       "dt must be below 1.172e-05 s (asked 0.0001 s", "the implicit scheme takes this step",
       "integrator.stability_limit = \"warn\" runs it anyway"}},
+    // Found by the fuzzer: random placement with a radius the reader refuses must not go on to divide by it.
+    {"random_grains_zero_radius", {}, settling, {"grains.0.radius=0"},
+     {"'grains[0].radius': is 0, must be greater than 0"}},
     {"stability_limit_unknown_word", {}, paper, {"integrator.stability_limit=ignore"},
      {"'integrator.stability_limit'", "ignore", "refuse", "warn"}},
 };
