@@ -206,9 +206,10 @@ SHEARBOX_AVX512 inline __m512d copysign(__m512d magnitude, __m512d sign_of) {
   return _mm512_or_pd(_mm512_andnot_pd(sign, magnitude), _mm512_and_pd(sign_of, sign));
 }
 
-}  // namespace
-
+// The laws of the eight pairs from k.
 SHEARBOX_AVX512 inline Laws8 laws_of(const PairView& p, std::size_t k) { return load_laws(p.laws, load_u32(p.law + k), 0xff); }
+
+}  // namespace
 
 SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);

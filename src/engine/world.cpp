@@ -69,19 +69,13 @@ std::pair<std::size_t, std::size_t> World::region_walls(int r) const {
                                  wall_contacts_.first.begin());
   return r == 0 ? std::pair{std::size_t{0}, split} : std::pair{split, wall_contacts_.size()};
 }
-// The group holding pair k.
-std::size_t World::group_of_pair(std::size_t k) const {
-  std::size_t g = 0;
-  while (g + 1 < Colouring::kGroups && k >= colouring_.pair_offsets[colouring_.group_begin[g + 1]]) ++g;
-  return g;
-}
 // The pairs of group g: regions 0 and 1, then those joining them.
 std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
   return {colouring_.pair_offsets[colouring_.group_begin[g]], colouring_.pair_offsets[colouring_.group_begin[g + 1]]};
 }
 
 // Visits every candidate in the fixed colour order (Colouring): group by group, and within a
-// colour its pairs (handed to pair_run(begin, end)) then its wall contacts (one by one to
+// colour its pairs (handed to pair_run(begin, end, group)) then its wall contacts (one by one to
 // wall_visit(k)). In a team, threads 0 and 1 take the two regions at once (they share no grain)
 // and, after a barrier, thread 0 the group joining them; the caller puts a barrier after. Alone,
 // one thread runs it all. Either way the result is the same to the bit. Returns the largest value
@@ -89,22 +83,21 @@ std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
-  auto colours = [&](std::uint32_t from, std::uint32_t to) {
-    for (std::uint32_t c = from; c < to; ++c) {
-      largest = std::max(largest, pair_run(colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1]));
+  auto colours = [&](std::size_t group) {
+    for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c) {
+      largest = std::max(largest, pair_run(colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1], group));
       for (std::uint32_t m = colouring_.wall_offsets[c]; m < colouring_.wall_offsets[c + 1]; ++m)
         largest = std::max(largest, wall_visit(colouring_.wall_order[m]));
     }
   };
-  const std::uint32_t* group = colouring_.group_begin;
   if (!team) {
-    colours(group[0], group[Colouring::kGroups]);
+    for (std::size_t g = 0; g < Colouring::kGroups; ++g) colours(g);
     return largest;
   }
   const int t = omp_get_thread_num();
-  if (t < 2) colours(group[t], group[t + 1]);
+  if (t < 2) colours(std::size_t(t));
 #pragma omp barrier
-  if (t == 0) colours(group[2], group[3]);
+  if (t == 0) colours(2);
   return largest;
 }
 
@@ -313,7 +306,7 @@ void World::apply_springs(bool team) {
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, settings_.integrator.warm_start);
   const bool vector = settings_.integrator.vector_kernel && avx512_available();
-  auto pair_run = [&](std::size_t begin, std::size_t end) {
+  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
     if (vector) {
       spring_pairs_avx512(view, begin, end);
     } else {
@@ -339,7 +332,7 @@ void World::solve_dashpots_implicit(bool team) {
   const IntegratorSettings& set = settings_.integrator;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, set.warm_start);
   const bool vector = set.vector_kernel && avx512_available();
-  auto pair_run = [&](std::size_t begin, std::size_t end) {
+  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
     return vector ? sweep_pairs_avx512(view, begin, end) : sweep_pairs_scalar(view, begin, end);
   };
   Grains& g = grains_;
@@ -392,10 +385,9 @@ void World::apply_forces_explicit(bool team) {
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, false, vel_old_.data());
   const bool vector = settings_.integrator.vector_kernel && avx512_available();
   const bool fused = pairs_pending_;
-  auto pair_run = [&](std::size_t begin, std::size_t end) {
-    if (begin == end) return 0.0;  // a colour of wall contacts only: no pair, no group of its own
+  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
     if (fused) {
-      FinishSums& sums = fused_sums_[group_of_pair(begin)];
+      FinishSums& sums = fused_sums_[group];
       if (vector) {
         explicit_pairs_fused_avx512(view, begin, end, sums);
       } else {

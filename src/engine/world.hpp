@@ -135,7 +135,6 @@ class World {
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   std::pair<std::size_t, std::size_t> region_grains(int region) const;
   std::pair<std::size_t, std::size_t> group_pairs(int group) const;
-  std::size_t group_of_pair(std::size_t k) const;
   std::pair<std::size_t, std::size_t> region_walls(int region) const;
   bool threaded() const;
 
