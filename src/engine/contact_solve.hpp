@@ -97,6 +97,38 @@ inline double solve_contact(const ContactFrame& f, const ContactSprings& s, cons
   return dt * std::max(std::abs(d_n) * s.w_n, std::abs(d_t) * s.w_t);
 }
 
+// The finish of a touching contact over a step: its new tangential stretch and the step's energy
+// terms, with the relative velocities of the step's start (u_old) and end (u_new) averaged so that
+// dKE = dt F.v_mean holds exactly. `tangential` is the slider's loss while it slides, the
+// tangential dashpot's otherwise.
+struct FinishedContact {
+  double xi;          // m
+  double normal;      // J/m, normal dashpot (and the no-tension clamp)
+  double tangential;  // J/m
+};
+inline FinishedContact finish_touching(const ContactLaw& law, bool sliding, double xi_old, double spring_t,
+                                       double dash_n, double dash_t, const Relative& u_new, const Relative& u_old,
+                                       double dt) {
+  const double approach = 0.5 * (u_new.approach + u_old.approach);
+  const double slide = 0.5 * (u_new.slide + u_old.slide);
+  const double ft = spring_t + dash_t;
+  FinishedContact c{xi_old + dt * u_new.slide, dt * dash_n * approach, 0.0};
+  if (sliding) {
+    // The slider rule: the stretch is reset so that spring plus dashpot equal the cap. While the
+    // slider holds, it sets the force, so the step's tangential loss is all its own. (The rule can
+    // also store energy in the reset spring when the dashpot alone exceeds the cap; the budget
+    // shows that as negative slip rather than hiding it.)
+    c.xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
+    c.tangential = -dt * ft * slide - 0.5 * law.ks * (c.xi * c.xi - xi_old * xi_old);
+  } else {
+    c.tangential = -dt * dash_t * slide;
+  }
+  return c;
+}
+
+// The spring energy a stretch holds, lost when its contact opens.
+inline double opening_loss(const ContactLaw& law, double xi) { return 0.5 * law.ks * xi * xi; }
+
 // Explicit dashpots at the relative velocity u of the step's start (the scheme of LAMMPS-like
 // codes), with the same limits.
 inline void explicit_dashpots(double spring_n, double spring_t, const ContactLaw& law, const Relative& u,

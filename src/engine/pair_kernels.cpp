@@ -64,34 +64,22 @@ inline void explicit_pair(const PairView& p, std::size_t k) {
 // finish_pairs_scalar() for pair k, into `lane` of the sums.
 inline void finish_pair(const PairView& p, std::size_t k, std::size_t lane, FinishSums& sums, const Velocity* end_vel,
                         const Velocity* start_vel) {
-  const double dt = p.dt;
   const ContactLaw& law = p.laws[p.law[k]];
   if (!p.active[k]) {
     if (p.xi[k] != 0.0) {
-      sums.opening[lane] += 0.5 * law.ks * p.xi[k] * p.xi[k];
+      sums.opening[lane] += opening_loss(law, p.xi[k]);
       p.xi[k] = 0.0;
     }
     return;
   }
   const std::uint32_t i = p.i[k], j = p.j[k];
   const ContactFrame f{p.nx[k], p.ny[k], p.arm_i[k], p.arm_j[k]};
-  const Relative u_new = relative(f, end_vel[i], end_vel[j]);
   const Relative u_old = start_vel ? relative(f, start_vel[i], start_vel[j]) : Relative{p.start_approach[k], p.start_slide[k]};
-  const double approach = 0.5 * (u_new.approach + u_old.approach);
-  const double slide = 0.5 * (u_new.slide + u_old.slide);
-  const double ft = p.spring_t[k] + p.dash_t[k];
-  sums.normal[lane] += dt * p.dash_n[k] * approach;
-  const double xi_old = p.xi[k];
-  double xi = xi_old + dt * u_new.slide;
-  if (p.sliding[k]) {
-    // The slider rule: the stretch is reset so that spring plus dashpot equal the cap (see
-    // World::finish_contact(), which says what the budget books).
-    xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
-    sums.slip[lane] += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
-  } else {
-    sums.tangential[lane] += -dt * p.dash_t[k] * slide;
-  }
-  p.xi[k] = xi;
+  const FinishedContact c = finish_touching(law, p.sliding[k], p.xi[k], p.spring_t[k], p.dash_n[k], p.dash_t[k],
+                                            relative(f, end_vel[i], end_vel[j]), u_old, p.dt);
+  sums.normal[lane] += c.normal;
+  (p.sliding[k] ? sums.slip : sums.tangential)[lane] += c.tangential;
+  p.xi[k] = c.xi;
 }
 
 }  // namespace

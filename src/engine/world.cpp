@@ -420,34 +420,20 @@ void World::apply_forces_explicit(bool team) {
 // that stopped touching this step loses the spring energy its stretch held.
 void World::finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, const Velocity& i_old,
                            const Velocity& j_new, const Velocity& j_old, EnergyLedger& e) {
-  const double dt = settings_.dt;
   const ContactLaw& law = laws_.at(s.law[k]);
   if (!s.active[k]) {
     if (s.xi[k] != 0.0) {
-      e.lost_at_opening += 0.5 * law.ks * s.xi[k] * s.xi[k];
+      e.lost_at_opening += opening_loss(law, s.xi[k]);
       s.xi[k] = 0.0;
     }
     return;
   }
   const ContactFrame f = frame_of(s, k);
-  const Relative u_new = relative(f, i_new, j_new), u_old = relative(f, i_old, j_old);
-  const double approach = 0.5 * (u_new.approach + u_old.approach);
-  const double slide = 0.5 * (u_new.slide + u_old.slide);
-  const double ft = s.ft(k);
-  e.dissipated_normal += dt * s.dash_n[k] * approach;
-  const double xi_old = s.xi[k];
-  double xi = xi_old + dt * u_new.slide;
-  if (s.sliding[k]) {
-    // The slider rule: the stretch is reset so that spring plus dashpot equal the cap. While
-    // the slider holds, it sets the force, so the step's tangential loss is all its own. (The
-    // rule can also store energy in the reset spring when the dashpot alone exceeds the cap;
-    // the budget shows that as negative slip rather than hiding it.)
-    xi = law.ks > 0.0 ? -(ft + law.eta_s * u_new.slide) / law.ks + dt * u_new.slide : 0.0;
-    e.dissipated_slip += -dt * ft * slide - 0.5 * law.ks * (xi * xi - xi_old * xi_old);
-  } else {
-    e.dissipated_tangential += -dt * s.dash_t[k] * slide;
-  }
-  s.xi[k] = xi;
+  const FinishedContact c = finish_touching(law, s.sliding[k], s.xi[k], s.spring_t[k], s.dash_n[k], s.dash_t[k],
+                                            relative(f, i_new, j_new), relative(f, i_old, j_old), settings_.dt);
+  e.dissipated_normal += c.normal;
+  (s.sliding[k] ? e.dissipated_slip : e.dissipated_tangential) += c.tangential;
+  s.xi[k] = c.xi;
 }
 
 // A group's pairs colour by colour, as the fused pass visits them, so that both sum alike. The
