@@ -136,12 +136,17 @@ void build_set(ContactSet& set, std::size_t n, std::vector<std::uint32_t>& offse
 }  // namespace
 
 bool NeighborList::stale(const Grains& grains, const Walls& walls) const {
-  if (grain_ref_.size() != grains.size() || wall_ref_.size() != walls.size()) return true;
+  if (grain_ref_.size() != grains.size()) return true;
   double max_grain2 = 0.0;
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const double dx = grains.pos[i].x - grain_ref_[i].x, dy = grains.pos[i].y - grain_ref_[i].y;
     max_grain2 = std::max(max_grain2, dx * dx + dy * dy);
   }
+  return stale_after(grains.size(), max_grain2, walls);
+}
+
+bool NeighborList::stale_after(std::size_t grains, double max_grain2, const Walls& walls) const {
+  if (grain_ref_.size() != grains || wall_ref_.size() != walls.size()) return true;
   double max_wall = 0.0;
   for (std::size_t w = 0; w < walls.size(); ++w)
     max_wall = std::max(max_wall, length(walls[w].displacement - wall_ref_[w]));

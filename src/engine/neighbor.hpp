@@ -23,6 +23,10 @@ class NeighborList {
 
   // True when a grain may have come within reach of one it was not listed with.
   bool stale(const Grains& grains, const Walls& walls) const;
+  // The same verdict from the largest squared distance, m^2, a grain has moved from its position
+  // at the last build (reference_positions()), found by whoever moved the grains.
+  bool stale_after(std::size_t grains, double max_grain_move2, const Walls& walls) const;
+  const std::vector<Position>& reference_positions() const { return grain_ref_; }
 
   // Builds the candidate lists, carrying the history (xi, dashpot forces) of candidates that
   // persist, and colours them. May reorder the grains; returns true if it did.

@@ -108,7 +108,10 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
 // region by region and added in a fixed order: the result does not depend on the number of
 // threads.
 void World::step(bool complete) {
-  if (force_rebuild_ || neighbors_.stale(grains_, walls_)) {
+  const bool stale = moves_measured_
+                         ? neighbors_.stale_after(grains_.size(), std::max(region_move2_[0], region_move2_[1]), walls_)
+                         : neighbors_.stale(grains_, walls_);
+  if (force_rebuild_ || stale) {
     complete_step();  // the pending finish needs the list it was computed on
     neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_);
     // A pair's law depends only on its grains' materials: found once a list, not every step.
@@ -155,6 +158,7 @@ void World::step(bool complete) {
     w.b = w.b + step;
     w.displacement = w.displacement + step;
   }
+  moves_measured_ = true;
   time_ += settings_.dt;
   ++step_count_;
   ++stats_.steps;
@@ -475,19 +479,28 @@ void World::finish_walls(int region) {
 }
 
 // Also tells whether the region's new state is finite: x - x is 0 for a finite x, NaN otherwise
-// (a NaN velocity makes a NaN position, so the positions and spins tell it all).
+// (a NaN velocity makes a NaN position, so the positions and spins tell it all); and how far its
+// grains are from the neighbour list's reference positions.
 void World::drift(int region) {
   const double dt = settings_.dt;
   const auto [begin, end] = region_grains(region);
+  const Position* ref = neighbors_.reference_positions().data();  // sized as the grains: step() rebuilt
   double any[4] = {};  // four sums, so that the additions do not wait on each other
+  double move2 = 0.0;
+  // The new values are tested as computed: reading them back from memory would wait on the
+  // stores (a store-forwarding stall that made this pass a tenth of an explicit step).
   for (std::size_t i = begin; i < end; ++i) {
-    grains_.pos[i].x += dt * grains_.vel[i].vx;
-    grains_.pos[i].y += dt * grains_.vel[i].vy;
-    grains_.angle[i] += dt * grains_.vel[i].w;
-    any[i & 3] += (grains_.pos[i].x - grains_.pos[i].x) + (grains_.pos[i].y - grains_.pos[i].y) +
-                  (grains_.angle[i] - grains_.angle[i]);
+    const Velocity v = grains_.vel[i];
+    const double x = grains_.pos[i].x + dt * v.vx, y = grains_.pos[i].y + dt * v.vy;
+    const double a = grains_.angle[i] + dt * v.w;
+    grains_.pos[i] = {x, y};
+    grains_.angle[i] = a;
+    any[i & 3] += (x - x) + (y - y) + (a - a);
+    const double dx = x - ref[i].x, dy = y - ref[i].y;
+    move2 = std::max(move2, dx * dx + dy * dy);
   }
   region_finite_[std::size_t(region)] = any[0] + any[1] + any[2] + any[3] == 0.0;
+  region_move2_[std::size_t(region)] = move2;
 }
 
 double World::kinetic_energy() const {

@@ -85,7 +85,12 @@ class World {
     settings_.integrator = s;
   }
 
-  Grains& grains() { return grains_; }
+  // Hands out the grains to change: the next step checks the neighbour list against every
+  // grain's position instead of trusting the moves its own drift measured.
+  Grains& grains() {
+    moves_measured_ = false;
+    return grains_;
+  }
   const Grains& grains() const { return grains_; }
   Walls& walls() { return walls_; }
   const Walls& walls() const { return walls_; }
@@ -170,6 +175,11 @@ class World {
   std::uint64_t step_count_ = 0;
   bool force_rebuild_ = true;
   std::array<std::uint8_t, 2> region_finite_{1, 1};  // drift's verdict per region
+  // The largest squared move, m^2, of a region's grains from the neighbour list's reference
+  // positions, measured by drift as it moves them (so that no thread reads the other's grains to
+  // decide on a rebuild); valid while moves_measured_.
+  std::array<double, 2> region_move2_{0.0, 0.0};
+  bool moves_measured_ = false;
   bool last_step_finite_ = true;
 };
 

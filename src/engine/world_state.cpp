@@ -147,6 +147,7 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   w.time_ = in.get<double>();
   w.step_count_ = in.get<std::uint64_t>();
   w.force_rebuild_ = in.get_bool();
+  w.moves_measured_ = false;
 }
 
 void save_world_state(ByteWriter& out, const World& world) {

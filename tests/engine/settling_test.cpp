@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <utility>
 #include <omp.h>
 
 #include "paper_constants.hpp"
@@ -256,6 +257,37 @@ TEST(Determinism, FoldedFinishGivesTheBitsOfCompleteSteps) {
     EXPECT_EQ(folded.pairs().xi, stepped.pairs().xi) << "vector " << vector;
     EXPECT_GT(folded.ledger().dissipated(), 0.0);
   }
+}
+
+// The drift pass measures how far the grains have moved from the neighbour list's reference
+// positions, so that no thread scans the other's grains before a step. A world whose grains are
+// handed out before every step (World::grains(), which makes the next step scan every grain)
+// must rebuild on the same steps and end with the same bits.
+TEST(Neighbours, DriftMeasuredMovesRebuildOnTheStepsOfAFullScan) {
+  World measured = mixed_bed(Scheme::explicit_euler), scanned = mixed_bed(Scheme::explicit_euler);
+  std::uint64_t rebuilds = 0;
+  for (int k = 0; k < 3000; ++k) {
+    measured.step();
+    static_cast<void>(scanned.grains());
+    scanned.step();
+    ASSERT_EQ(measured.neighbor_list().rebuilds(), scanned.neighbor_list().rebuilds()) << "step " << k;
+  }
+  rebuilds = measured.neighbor_list().rebuilds();
+  EXPECT_GT(rebuilds, 3u);
+  const Grains &a = std::as_const(measured).grains(), &b = std::as_const(scanned).grains();
+  EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
+}
+
+// A grain moved by hand past the skin is seen at the next step: handing out the grains makes
+// that step check every position.
+TEST(Neighbours, GrainMovedByHandIsSeenAtTheNextStep) {
+  World w = mixed_bed(Scheme::explicit_euler);
+  w.step();
+  w.step();
+  const std::uint64_t before = w.neighbor_list().rebuilds();
+  w.grains().pos[0].x += 2.0 * w.neighbor_list().settings().skin;
+  w.step();
+  EXPECT_EQ(w.neighbor_list().rebuilds(), before + 1);
 }
 
 }  // namespace
