@@ -64,7 +64,8 @@ double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end)
 // The energy terms of the finishing pass, lane by lane: contact k of a run that starts at
 // `origin` adds to lane (k - origin) % 8, and the lanes are added in order at the end. So the
 // vector kernel, which takes eight contacts at a time, and the scalar loop give the same bits.
-struct FinishSums {
+// A cache line to itself: two threads add to the sums of their own groups at once.
+struct alignas(64) FinishSums {
   double normal[8] = {}, tangential[8] = {}, slip[8] = {}, opening[8] = {};
   EnergyLedger total() const;
 };

@@ -126,7 +126,10 @@ void World::step(bool complete) {
   fused_sums_ = {};
   finish_pairs_now_ = complete || settings_.integrator.scheme == Scheme::implicit_dashpots;
   wall_at_end_.assign(wall_contacts_.size(), 0);
-  for (auto& part : wall_loads_) part.assign(walls_.size(), WallLoad{});
+  for (auto& part : wall_loads_) {
+    part.reserve(walls_.size() + 8);  // so that the two regions' loads never share a cache line
+    part.assign(walls_.size(), WallLoad{});
+  }
   if (threaded()) {
     step_largest_.assign(4, 0.0);
 #pragma omp parallel num_threads(2)
@@ -459,10 +462,11 @@ EnergyLedger World::finish_pairs(int group) {
 }
 
 // A region's wall contacts: their energy terms into the region's part of the step's sums, the
-// force and torque they put on each wall into the region's part of the walls' loads.
+// force and torque they put on each wall into the region's part of the walls' loads. The sums
+// are kept in a local until the end: the two regions' parts share a cache line.
 void World::finish_walls(int region) {
   const double dt = settings_.dt;
-  EnergyLedger& e = step_sums_[3 + std::size_t(region)];
+  EnergyLedger e = step_sums_[3 + std::size_t(region)];
   std::vector<WallLoad>& loads = wall_loads_[std::size_t(region)];
   const auto [begin, end] = region_walls(region);
   for (std::size_t k = begin; k < end; ++k) {
@@ -476,6 +480,7 @@ void World::finish_walls(int region) {
     loads[w].force = loads[w].force - f;
     loads[w].torque += cross(wall_contact_point(k) - wall.a, Vec2{-f.x, -f.y});
   }
+  step_sums_[3 + std::size_t(region)] = e;
 }
 
 // Also tells whether the region's new state is finite: x - x is 0 for a finite x, NaN otherwise
