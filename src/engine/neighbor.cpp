@@ -9,6 +9,7 @@
 
 #include "engine/geometry.hpp"
 #include "engine/parallel.hpp"
+#include "engine/permute.hpp"
 
 namespace shearbox {
 namespace {
@@ -114,23 +115,46 @@ void apply_history(ContactSet& set, const HistoryIndex& h) {
   }
 }
 
-// Sizes `set` for the candidates that `count(i)` reports per grain i, then lets `fill(i, out)`
-// write grain i's partners (ascending) to out: the list is built in place, grain by grain,
-// without a vector per grain.
-template <class Count, class Fill>
-void build_set(ContactSet& set, std::size_t n, std::vector<std::uint32_t>& offset, Count&& count, Fill&& fill) {
-  offset.assign(n + 1, 0);
-  // A grain's search visits nine cells: worth two threads from a small bed on.
-  constexpr std::size_t kGrainsParallel = 1000;
-  parallel_for(n, [&](std::size_t i) { offset[i + 1] = count(i); }, kGrainsParallel);
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  set.reset(offset.back());
-  parallel_for(n, [&](std::size_t i) {
-    std::uint32_t* out = set.second.data() + offset[i];
-    fill(i, out);
-    std::sort(out, set.second.data() + offset[i + 1]);
-    std::fill(set.first.begin() + offset[i], set.first.begin() + offset[i + 1], static_cast<std::uint32_t>(i));
-  }, kGrainsParallel);
+// The candidates' identities (first, second) of `set`, grain by grain in index order, each
+// grain's partners ascending, from `partners(i, take)`, which calls take(j) for each partner j of
+// grain i. One search a grain: blocks of grains are searched in parallel, each into a buffer of
+// its own, and joined in block order, so the list never depends on the number of threads. The
+// other arrays are left for the caller to size (they are set after the colouring).
+template <class Partners>
+void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
+  constexpr std::size_t kBlock = 256;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  struct Found {
+    std::vector<std::uint32_t> first, second;
+  };
+  std::vector<Found> found(blocks);
+  // A grain's search visits nine cells: worth two threads from a small bed on (4 blocks).
+  parallel_for(blocks, [&](std::size_t b) {
+    Found& f = found[b];
+    const std::size_t end = std::min(n, (b + 1) * kBlock);
+    for (std::size_t i = b * kBlock; i < end; ++i) {
+      const std::size_t from = f.second.size();
+      partners(i, [&](std::uint32_t j) { f.second.push_back(j); });
+      std::sort(f.second.begin() + std::ptrdiff_t(from), f.second.end());
+      f.first.resize(f.second.size(), static_cast<std::uint32_t>(i));
+    }
+  }, 4);
+  std::vector<std::size_t> offset(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) offset[b + 1] = offset[b] + found[b].second.size();
+  set.first.resize(offset.back());
+  set.second.resize(offset.back());
+  parallel_for(blocks, [&](std::size_t b) {
+    std::copy(found[b].first.begin(), found[b].first.end(), set.first.begin() + std::ptrdiff_t(offset[b]));
+    std::copy(found[b].second.begin(), found[b].second.end(), set.second.begin() + std::ptrdiff_t(offset[b]));
+  }, 4);
+}
+
+// After the colouring: every array but the identities zero (no contact), then the history of the
+// candidates that persist.
+void start_state(ContactSet& set, const HistoryIndex& history) {
+  const std::size_t n = set.first.size();
+  set.for_each_state_array([n](auto& v) { v.assign(n, {}); });
+  apply_history(set, history);
 }
 
 }  // namespace
@@ -195,35 +219,34 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
         }
       }
   };
-  std::vector<std::uint32_t> offset;
-  build_set(
-      pairs, n, offset,
-      [&](std::size_t i) {
-        std::uint32_t k = 0;
-        pairs_of(i, [&](std::uint32_t) { ++k; });
-        return k;
-      },
-      [&](std::size_t i, std::uint32_t* out) { pairs_of(i, [&](std::uint32_t j) { *out++ = j; }); });
+  build_identities(pairs, n, pairs_of);
 
-  // Grain-wall candidates: every grain against every wall (walls are few).
+  // Grain-wall candidates: every grain against every wall (walls are few), the segment's distance
+  // computed only inside its bounding box grown by the largest reach.
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Wall& wall = walls[w];
+    const double grow = r_max + skin;
+    boxes[w] = {std::min(wall.a.x, wall.b.x) - grow, std::min(wall.a.y, wall.b.y) - grow,
+                std::max(wall.a.x, wall.b.x) + grow, std::max(wall.a.y, wall.b.y) + grow};
+  }
   auto walls_of = [&](std::size_t i, auto&& take) {
     const Vec2 p{grains.pos[i].x, grains.pos[i].y};
     const double reach = grains.radius[i] + skin;
-    for (std::size_t w = 0; w < walls.size(); ++w)
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      const Box& b = boxes[w];
+      if (p.x < b.x0 || p.x > b.x1 || p.y < b.y0 || p.y > b.y1) continue;
       if (closest_on_segment(p, walls[w].a, walls[w].b).distance2 < reach * reach) take(static_cast<std::uint32_t>(w));
+    }
   };
-  build_set(
-      wall_contacts, n, offset,
-      [&](std::size_t i) {
-        std::uint32_t k = 0;
-        walls_of(i, [&](std::uint32_t) { ++k; });
-        return k;
-      },
-      [&](std::size_t i, std::uint32_t* out) { walls_of(i, [&](std::uint32_t w) { *out++ = w; }); });
+  build_identities(wall_contacts, n, walls_of);
 
-  apply_history(pairs, pair_history);
-  apply_history(wall_contacts, wall_history);
   colour_contacts(n, pairs, wall_contacts, colouring);
+  start_state(pairs, pair_history);
+  start_state(wall_contacts, wall_history);
 
   grain_ref_ = grains.pos;
   wall_ref_.resize(walls.size());
@@ -286,7 +309,10 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   };
   std::vector<std::uint32_t> pair_order;
   bucket(pair_colour, colouring.pair_offsets, pair_order);
-  pairs.permute(pair_order);  // stored colour by colour, list order within a colour
+  // Stored colour by colour, list order within a colour. Only the identities are reordered: the
+  // rest of a new list is set after its colouring (NeighborList::rebuild).
+  permute_by(pairs.first, pair_order);
+  permute_by(pairs.second, pair_order);
   bucket(wall_colour, colouring.wall_offsets, colouring.wall_order);
 }
 
