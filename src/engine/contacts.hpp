@@ -76,8 +76,9 @@ struct ContactSet {
 // two halves of the bed), and the candidates in three groups: those within region 0, those
 // within region 1, and those that join the two. Each group is coloured so that no grain appears
 // twice in a colour (pairs and wall contacts together). The order is group by group, colour by
-// colour, pairs then wall contacts, list order within a colour. It depends only on the list,
-// never on the number of threads: two threads may take the two regions at once (they share no
+// colour, pairs then wall contacts; within a colour the pairs touching when the list was built
+// come first (so that the kernels skip runs of pairs apart), each part in list order. It depends
+// only on the list and its history, never on the number of threads: two threads may take the two regions at once (they share no
 // grain) and then the joining group, and a colour may be split among threads, without changing
 // a bit of the result.
 struct Colouring {

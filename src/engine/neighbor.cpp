@@ -68,6 +68,7 @@ Grid build_grid(const Grains& g, double cell) {
 // reordering of the grains changes every index), each with its second index.
 struct History {
   std::uint32_t second;
+  std::uint8_t touching;  // in contact at the last step
   double xi, dash_n, dash_t;
 };
 struct HistoryIndex {
@@ -97,16 +98,19 @@ HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const st
   for (std::size_t k = 0; k < set.size(); ++k) {
     if (!carries(k)) continue;
     const auto [a, b] = keyed(k);
-    h.items[fill[a]++] = {b, set.xi[k], set.dash_n[k], set.dash_t[k]};
+    h.items[fill[a]++] = {b, set.active[k], set.xi[k], set.dash_n[k], set.dash_t[k]};
   }
   return h;
 }
 
-void apply_history(ContactSet& set, const HistoryIndex& h) {
+// Also tells, candidate by candidate, which were touching at the last step.
+void apply_history(ContactSet& set, const HistoryIndex& h, std::vector<std::uint8_t>& touching) {
+  touching.assign(set.size(), 0);
   for (std::size_t k = 0; k < set.size(); ++k) {
     const std::uint32_t i = set.first[k], j = set.second[k];
     for (std::uint32_t m = h.start[i]; m < h.start[i + 1]; ++m) {
       if (h.items[m].second != j) continue;
+      touching[k] = h.items[m].touching;
       set.xi[k] = h.items[m].xi;
       set.dash_n[k] = h.items[m].dash_n;
       set.dash_t[k] = h.items[m].dash_t;
@@ -149,12 +153,12 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
   }, 4);
 }
 
-// After the colouring: every array but the identities zero (no contact), then the history of the
-// candidates that persist.
-void start_state(ContactSet& set, const HistoryIndex& history) {
+// Every array but the identities zero (no contact), then the history of the candidates that
+// persist; `touching` tells which of them were in contact at the last step.
+void start_state(ContactSet& set, const HistoryIndex& history, std::vector<std::uint8_t>& touching) {
   const std::size_t n = set.first.size();
   set.for_each_state_array([n](auto& v) { v.assign(n, {}); });
-  apply_history(set, history);
+  apply_history(set, history, touching);
 }
 
 }  // namespace
@@ -244,9 +248,10 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   };
   build_identities(wall_contacts, n, walls_of);
 
-  colour_contacts(n, pairs, wall_contacts, colouring);
-  start_state(pairs, pair_history);
-  start_state(wall_contacts, wall_history);
+  std::vector<std::uint8_t> touching;
+  start_state(wall_contacts, wall_history, touching);
+  start_state(pairs, pair_history, touching);
+  colour_contacts(n, pairs, wall_contacts, colouring, &touching);
 
   grain_ref_ = grains.pos;
   wall_ref_.resize(walls.size());
@@ -256,7 +261,7 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
 }
 
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
-                     Colouring& colouring) {
+                     Colouring& colouring, const std::vector<std::uint8_t>* lead) {
   const std::size_t half = grain_count / 2;
   auto region = [&](std::uint32_t i) { return i < half ? 0u : 1u; };
   auto pair_group = [&](std::size_t k) {
@@ -298,22 +303,28 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
     first += colours;
   }
   colouring.group_begin[Colouring::kGroups] = first;
-  auto bucket = [&](const std::vector<std::uint32_t>& colour, std::vector<std::uint32_t>& offsets,
-                    std::vector<std::uint32_t>& order) {
-    offsets.assign(std::size_t(first) + 1, 0);
+  // A counting sort of the candidates by key (0 .. keys - 1), list order within a key.
+  auto bucket = [](const std::vector<std::uint32_t>& colour, std::uint32_t keys, std::vector<std::uint32_t>& offsets,
+                   std::vector<std::uint32_t>& order) {
+    offsets.assign(std::size_t(keys) + 1, 0);
     for (std::uint32_t c : colour) ++offsets[std::size_t(c) + 1];
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     order.resize(colour.size());
     std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t k = 0; k < colour.size(); ++k) order[fill[colour[k]]++] = static_cast<std::uint32_t>(k);
   };
-  std::vector<std::uint32_t> pair_order;
-  bucket(pair_colour, colouring.pair_offsets, pair_order);
-  // Stored colour by colour, list order within a colour. Only the identities are reordered: the
-  // rest of a new list is set after its colouring (NeighborList::rebuild).
-  permute_by(pairs.first, pair_order);
-  permute_by(pairs.second, pair_order);
-  bucket(wall_colour, colouring.wall_offsets, colouring.wall_order);
+  // Stored colour by colour; within a colour the pairs that `lead` marks first, then the others,
+  // each part in list order. The order within a colour changes no velocity (no grain is twice in
+  // a colour); the kernels skip eight pairs at once where none touches, so the pairs touching
+  // when the list is built go first.
+  std::vector<std::uint32_t> pair_key(pairs.size()), key_offsets, pair_order;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    pair_key[k] = 2 * pair_colour[k] + (lead && !(*lead)[k] ? 1u : 0u);
+  bucket(pair_key, 2 * first, key_offsets, pair_order);
+  colouring.pair_offsets.resize(std::size_t(first) + 1);
+  for (std::size_t c = 0; c <= first; ++c) colouring.pair_offsets[c] = key_offsets[2 * c];
+  pairs.permute(pair_order);
+  bucket(wall_colour, first, colouring.wall_offsets, colouring.wall_order);
 }
 
 }  // namespace shearbox

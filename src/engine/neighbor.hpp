@@ -56,10 +56,10 @@ class NeighborList {
   std::uint64_t rebuilds_ = 0;
 };
 
-// Greedy colouring of the candidates (pairs first, then wall contacts) in list order; the pairs'
-// identities (first, second) are then stored colour by colour (a new list's other arrays are set
-// after its colouring).
-void colour_contacts(std::size_t grain_count, ContactSet& pairs,
-                     const ContactSet& wall_contacts, Colouring& colouring);
+// Greedy colouring of the candidates (pairs first, then wall contacts) in list order; the pairs
+// are then stored colour by colour, and within a colour those that `lead` marks (by list index)
+// first.
+void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
+                     Colouring& colouring, const std::vector<std::uint8_t>* lead = nullptr);
 
 }  // namespace shearbox

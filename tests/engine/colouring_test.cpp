@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "paper_constants.hpp"
@@ -74,6 +76,37 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   // pairs join them.
   EXPECT_GT(joining, 0u);
   EXPECT_LT(joining, pairs.size() / 10);
+}
+
+// Within a colour the pairs that were touching when the list was built come first (the kernels
+// skip eight pairs at once where none touches); the colouring and every velocity are unchanged by
+// that order, since no grain is twice in a colour.
+TEST(Colouring, PairsTouchingAtTheRebuildLeadTheirColour) {
+  const World w = settled_bed();
+  // The bed's state, rebuilt once more by hand: which pairs of grain ids touch before.
+  Grains g = w.grains();
+  ContactSet pairs = w.pairs(), walls = w.wall_contacts();
+  std::set<std::pair<std::uint32_t, std::uint32_t>> touching;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (pairs.active[k]) touching.insert(std::minmax(g.id[pairs.first[k]], g.id[pairs.second[k]]));
+  ASSERT_GT(touching.size(), 500u);
+  Colouring c;
+  NeighborList list(w.settings().neighbor);
+  list.rebuild(g, w.walls(), pairs, walls, c);
+  std::size_t led = 0, mixed_colours = 0;
+  for (std::uint32_t colour = 0; colour < c.colours(); ++colour) {
+    bool others = false, both = false;
+    for (std::uint32_t k = c.pair_offsets[colour]; k < c.pair_offsets[colour + 1]; ++k) {
+      const bool was = touching.count(std::minmax(g.id[pairs.first[k]], g.id[pairs.second[k]])) > 0;
+      ASSERT_FALSE(was && others) << "a touching pair after one apart in colour " << colour;
+      others = others || !was;
+      both = both || (was && !others);
+      led += was;
+    }
+    mixed_colours += both && others;
+  }
+  EXPECT_EQ(led, touching.size());  // every touching pair is still a candidate
+  EXPECT_GT(mixed_colours, 0u);
 }
 
 }  // namespace
