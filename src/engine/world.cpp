@@ -7,6 +7,7 @@
 
 #include "engine/contact_solve.hpp"
 #include "engine/geometry.hpp"
+#include "engine/grain_kernels.hpp"
 #include "engine/pair_kernels.hpp"
 #include "engine/parallel.hpp"
 
@@ -224,10 +225,10 @@ void World::start_step(int region) {
   const double dt = settings_.dt;
   const Vec2 g = settings_.gravity;
   const auto [begin, end] = region_grains(region);
-  for (std::size_t i = begin; i < end; ++i) {
-    vel_old_[i] = grains_.vel[i];
-    grains_.vel[i].vx += dt * g.x;
-    grains_.vel[i].vy += dt * g.y;
+  if (settings_.integrator.vector_kernel && avx512_available()) {
+    start_grains_avx512(grains_.vel.data(), vel_old_.data(), begin, end, dt, g);
+  } else {
+    start_grains_scalar(grains_.vel.data(), vel_old_.data(), begin, end, dt, g);
   }
 }
 
@@ -483,29 +484,18 @@ void World::finish_walls(int region) {
   step_sums_[3 + std::size_t(region)] = e;
 }
 
-// Also tells whether the region's new state is finite: x - x is 0 for a finite x, NaN otherwise
-// (a NaN velocity makes a NaN position, so the positions and spins tell it all); and how far its
-// grains are from the neighbour list's reference positions.
+// Also tells whether the region's new state is finite, and how far its grains are from the
+// neighbour list's reference positions.
 void World::drift(int region) {
-  const double dt = settings_.dt;
   const auto [begin, end] = region_grains(region);
   const Position* ref = neighbors_.reference_positions().data();  // sized as the grains: step() rebuilt
-  double any[4] = {};  // four sums, so that the additions do not wait on each other
-  double move2 = 0.0;
-  // The new values are tested as computed: reading them back from memory would wait on the
-  // stores (a store-forwarding stall that made this pass a tenth of an explicit step).
-  for (std::size_t i = begin; i < end; ++i) {
-    const Velocity v = grains_.vel[i];
-    const double x = grains_.pos[i].x + dt * v.vx, y = grains_.pos[i].y + dt * v.vy;
-    const double a = grains_.angle[i] + dt * v.w;
-    grains_.pos[i] = {x, y};
-    grains_.angle[i] = a;
-    any[i & 3] += (x - x) + (y - y) + (a - a);
-    const double dx = x - ref[i].x, dy = y - ref[i].y;
-    move2 = std::max(move2, dx * dx + dy * dy);
-  }
-  region_finite_[std::size_t(region)] = any[0] + any[1] + any[2] + any[3] == 0.0;
-  region_move2_[std::size_t(region)] = move2;
+  const DriftResult r = settings_.integrator.vector_kernel && avx512_available()
+                            ? drift_grains_avx512(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref,
+                                                  begin, end, settings_.dt)
+                            : drift_grains_scalar(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref,
+                                                  begin, end, settings_.dt);
+  region_finite_[std::size_t(region)] = r.finite;
+  region_move2_[std::size_t(region)] = r.move2;
 }
 
 double World::kinetic_energy() const {
