@@ -71,9 +71,10 @@ struct ContactSet {
   void permute(const std::vector<std::uint32_t>& order);
 };
 
-// Contact order for the Gauss-Seidel sweeps. The grains are split in two regions by index (the
-// lower half and the upper half; after the spatial reordering of the neighbour list these are
-// two halves of the bed), and the candidates in three groups: those within region 0, those
+// Contact order for the Gauss-Seidel sweeps. The grains are split in two regions by index, below
+// and from `split` (after the spatial reordering of the neighbour list these are the lower and the
+// upper part of the bed; the split balances the contact work of the two, see
+// NeighborList::rebuild), and the candidates in three groups: those within region 0, those
 // within region 1, and those that join the two. Each group is coloured so that no grain appears
 // twice in a colour (pairs and wall contacts together). The order is group by group, colour by
 // colour, pairs then wall contacts; within a colour the pairs touching when the list was built
@@ -87,6 +88,7 @@ struct Colouring {
   std::vector<std::uint32_t> wall_offsets;  // and wall_order[wall_offsets[c]..[c+1])
   std::vector<std::uint32_t> wall_order;
   std::uint32_t group_begin[kGroups + 1] = {0, 0, 0, 0};  // group g holds colours [group_begin[g], [g+1])
+  std::uint32_t split = 0;  // region 0 is the grains [0, split), region 1 [split, n)
   std::size_t colours() const { return pair_offsets.empty() ? 0 : pair_offsets.size() - 1; }
 };
 

@@ -248,10 +248,11 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   };
   build_identities(wall_contacts, n, walls_of);
 
-  std::vector<std::uint8_t> touching;
-  start_state(wall_contacts, wall_history, touching);
-  start_state(pairs, pair_history, touching);
-  colour_contacts(n, pairs, wall_contacts, colouring, &touching);
+  std::vector<std::uint8_t> pairs_touching, walls_touching;
+  start_state(wall_contacts, wall_history, walls_touching);
+  start_state(pairs, pair_history, pairs_touching);
+  colouring.split = balanced_split(n, pairs, pairs_touching, wall_contacts, walls_touching);
+  colour_contacts(n, pairs, wall_contacts, colouring, &pairs_touching);
 
   grain_ref_ = grains.pos;
   wall_ref_.resize(walls.size());
@@ -260,10 +261,22 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   return reordered;
 }
 
+std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const std::vector<std::uint8_t>& pairs_touching,
+                             const ContactSet& walls, const std::vector<std::uint8_t>& walls_touching) {
+  std::vector<std::uint64_t> work(n + 1, 0);  // work[i + 1]: grain i's, then summed up to i
+  for (std::size_t k = 0; k < pairs.size(); ++k) work[pairs.first[k] + 1] += 1 + 2 * std::uint64_t(pairs_touching[k]);
+  for (std::size_t k = 0; k < walls.size(); ++k) work[walls.first[k] + 1] += 1 + 2 * std::uint64_t(walls_touching[k]);
+  std::partial_sum(work.begin(), work.end(), work.begin());
+  if (work.back() == 0) return std::uint32_t(n / 2);
+  // The first grain at which region 0 holds half the work.
+  const auto at = std::lower_bound(work.begin(), work.end(), (work.back() + 1) / 2);
+  return std::uint32_t(std::min<std::ptrdiff_t>(at - work.begin(), std::ptrdiff_t(n)));
+}
+
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
                      Colouring& colouring, const std::vector<std::uint8_t>* lead) {
-  const std::size_t half = grain_count / 2;
-  auto region = [&](std::uint32_t i) { return i < half ? 0u : 1u; };
+  const std::uint32_t split = colouring.split;
+  auto region = [&](std::uint32_t i) { return i < split ? 0u : 1u; };
   auto pair_group = [&](std::size_t k) {
     const unsigned a = region(pairs.first[k]), b = region(pairs.second[k]);
     return a == b ? a : 2u;

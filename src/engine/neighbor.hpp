@@ -56,10 +56,16 @@ class NeighborList {
   std::uint64_t rebuilds_ = 0;
 };
 
-// Greedy colouring of the candidates (pairs first, then wall contacts) in list order; the pairs
-// are then stored colour by colour, and within a colour those that `lead` marks (by list index)
-// first.
+// Greedy colouring of the candidates (pairs first, then wall contacts) in list order, with the
+// regions split at colouring.split; the pairs are then stored colour by colour, and within a
+// colour those that `lead` marks (by list index) first.
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
                      Colouring& colouring, const std::vector<std::uint8_t>* lead = nullptr);
+
+// Where to split the grains [0, n) in two regions of about equal contact work: each candidate
+// counts 1 for its geometry and 2 more if it touched at the last step (the sweeps' work), on the
+// grain it is listed with (its first). Lists are grouped by first grain, ascending.
+std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const std::vector<std::uint8_t>& pairs_touching,
+                             const ContactSet& walls, const std::vector<std::uint8_t>& walls_touching);
 
 }  // namespace shearbox

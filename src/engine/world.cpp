@@ -58,16 +58,15 @@ World::World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings set
 
 bool World::threaded() const { return pairs_.size() >= kPairsParallel && omp_get_max_threads() > 1; }
 
-// The grains of region r (Colouring): the lower or the upper half of the indices.
+// The grains of region r (Colouring): those below the split, or from it on.
 std::pair<std::size_t, std::size_t> World::region_grains(int r) const {
-  const std::size_t half = grains_.size() / 2;
-  return r == 0 ? std::pair{std::size_t{0}, half} : std::pair{half, grains_.size()};
+  const std::size_t split = colouring_.split;
+  return r == 0 ? std::pair{std::size_t{0}, split} : std::pair{split, grains_.size()};
 }
 // The wall contacts of region r (the list is sorted by grain).
 std::pair<std::size_t, std::size_t> World::region_walls(int r) const {
-  const std::size_t half = grains_.size() / 2;
-  const auto split = std::size_t(std::lower_bound(wall_contacts_.first.begin(), wall_contacts_.first.end(), half) -
-                                 wall_contacts_.first.begin());
+  const auto split = std::size_t(std::lower_bound(wall_contacts_.first.begin(), wall_contacts_.first.end(),
+                                                  colouring_.split) - wall_contacts_.first.begin());
   return r == 0 ? std::pair{std::size_t{0}, split} : std::pair{split, wall_contacts_.size()};
 }
 // The pairs of group g: regions 0 and 1, then those joining them.

@@ -82,6 +82,7 @@ void WorldStateAccess::save(ByteWriter& out, const World& w) {
   out.put_vector(w.colouring_.wall_offsets);
   out.put_vector(w.colouring_.wall_order);
   for (std::uint32_t g : w.colouring_.group_begin) out.put(g);
+  out.put(w.colouring_.split);
   const NeighborList::State ns = w.neighbors_.state();
   out.put(std::uint64_t(ns.grain_ref.size()));
   for (const Position& p : ns.grain_ref) out.put(p.x), out.put(p.y);
@@ -127,6 +128,7 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   w.colouring_.wall_offsets = in.get_vector<std::uint32_t>();
   w.colouring_.wall_order = in.get_vector<std::uint32_t>();
   for (std::uint32_t& g : w.colouring_.group_begin) g = in.get<std::uint32_t>();
+  w.colouring_.split = in.get<std::uint32_t>();
   NeighborList::State ns;
   ns.grain_ref.resize(std::size_t(in.get<std::uint64_t>()));
   for (Position& p : ns.grain_ref) p.x = in.get<double>(), p.y = in.get<double>();

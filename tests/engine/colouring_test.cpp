@@ -34,7 +34,7 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   const Colouring& c = w.colouring();
   const ContactSet& pairs = w.pairs();
   const ContactSet& walls = w.wall_contacts();
-  const std::size_t n = w.grains().size(), half = n / 2;
+  const std::size_t n = w.grains().size(), half = c.split;
   ASSERT_GT(c.colours(), 2u);
   // The pair ranges tile the stored pairs; the wall order is a permutation of the wall contacts.
   EXPECT_EQ(c.pair_offsets.front(), 0u);
@@ -44,6 +44,9 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   std::sort(order.begin(), order.end());
   for (std::size_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
   EXPECT_EQ(c.wall_offsets.back(), walls.size());
+  // The split balances the contact work, so it is not far from the middle of a settled bed.
+  EXPECT_GT(half, n / 4);
+  EXPECT_LT(half, 3 * n / 4);
   // Groups cover the colours in order: region 0, region 1, the pairs joining them.
   EXPECT_EQ(c.group_begin[0], 0u);
   EXPECT_EQ(c.group_begin[Colouring::kGroups], c.colours());
@@ -76,6 +79,27 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   // pairs join them.
   EXPECT_GT(joining, 0u);
   EXPECT_LT(joining, pairs.size() / 10);
+}
+
+// The split is the first grain at which region 0 holds half the work: a candidate counts 1, and
+// 3 if it was touching. Grain i lists i + 1 candidates: works 1, 2, ..., 10 (55 in all), of which
+// the first 7 grains hold 28.
+TEST(Colouring, SplitHalvesTheContactWork) {
+  ContactSet pairs, walls;
+  for (std::uint32_t i = 0; i < 10; ++i)
+    for (std::uint32_t m = 0; m <= i; ++m) pairs.first.push_back(i), pairs.second.push_back(10 + m);
+  std::vector<std::uint8_t> apart(pairs.first.size(), 0), none;
+  EXPECT_EQ(balanced_split(20, pairs, apart, walls, none), 7u);
+  // The last grain's ten candidates touching: works 1, ..., 9 and 30 (75); 38 needs 9 grains.
+  std::vector<std::uint8_t> last = apart;
+  for (std::size_t k = pairs.first.size() - 10; k < pairs.first.size(); ++k) last[k] = 1;
+  EXPECT_EQ(balanced_split(20, pairs, last, walls, none), 9u);
+  // A wall candidate counts on its grain like a pair: 12 touching wall contacts on grain 0 (36)
+  // and the pairs apart (55): grain 0 holds 37, and with the next three (9 more) 46, half of 91.
+  for (int m = 0; m < 12; ++m) walls.first.push_back(0), walls.second.push_back(0);
+  EXPECT_EQ(balanced_split(20, pairs, apart, walls, std::vector<std::uint8_t>(12, 1)), 4u);
+  // No candidates at all: the middle.
+  EXPECT_EQ(balanced_split(20, ContactSet{}, none, ContactSet{}, none), 10u);
 }
 
 // Within a colour the pairs that were touching when the list was built come first (the kernels
