@@ -135,7 +135,8 @@ void ShearBoxProbes::after_step(const World& world) {
   const double plane = spec_.shear_plane;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (!pairs.active[k]) continue;
-    const double f = std::hypot(pairs.fn(k), pairs.ft(k));
+    // Contact forces are far from overflow: std::hypot's care for it cost a tenth of a step here.
+    const double fn = pairs.fn(k), ft = pairs.ft(k), f = std::sqrt(fn * fn + ft * ft);
     (world.pair_point(k).y > plane ? in.sum_upper : in.sum_lower) += f;
     // The upper bed's momentum balance: membership as the step began (the forces' step).
     const bool up_i = upper_[g.id[pairs.first[k]]], up_j = upper_[g.id[pairs.second[k]]];
