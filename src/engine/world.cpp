@@ -71,6 +71,7 @@ std::pair<std::size_t, std::size_t> World::region_walls(int r) const {
 }
 // The pairs of group g: regions 0 and 1, then those joining them.
 std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
+  if (colouring_.pair_offsets.empty()) return {0, 0};
   return {colouring_.pair_offsets[colouring_.group_begin[g]], colouring_.pair_offsets[colouring_.group_begin[g + 1]]};
 }
 

@@ -116,6 +116,14 @@ class World {
   Vec2 pair_force(std::size_t k) const;
   Vec2 wall_contact_force(std::size_t k) const;
 
+  // How a step shares its work (Colouring), for passes over the state that want each thread to
+  // read the data its core already holds: the grains of region 0 or 1 (index ranges), the pairs
+  // of group 0 or 1 (within a region) or 2 (joining them), and whether steps run on two threads
+  // (then thread r works on region r, and thread 0 on the joining pairs).
+  std::pair<std::size_t, std::size_t> region_grains(int region) const;
+  std::pair<std::size_t, std::size_t> group_pairs(int group) const;
+  bool threaded() const;
+
   // Forces the solver is about to act with come from the current lists (candidates, and each
   // pair's contact law from its grains' materials); call after changing grains or walls by hand
   // (e.g. after placing them, or giving a grain another material) so that the lists are rebuilt.
@@ -138,10 +146,7 @@ class World {
   void drift(int region);
   template <class PairRun, class WallVisit>
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
-  std::pair<std::size_t, std::size_t> region_grains(int region) const;
-  std::pair<std::size_t, std::size_t> group_pairs(int group) const;
   std::pair<std::size_t, std::size_t> region_walls(int region) const;
-  bool threaded() const;
 
   Grains grains_;
   Walls walls_;

@@ -1,6 +1,9 @@
 #include "scenarios/shear_box_probes.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -133,19 +136,46 @@ void ShearBoxProbes::after_step(const World& world) {
   const Grains& g = world.grains();
   const ContactSet& pairs = world.pairs();
   const double plane = spec_.shear_plane;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (!pairs.active[k]) continue;
-    // Contact forces are far from overflow: std::hypot's care for it cost a tenth of a step here.
-    const double fn = pairs.fn(k), ft = pairs.ft(k), f = std::sqrt(fn * fn + ft * ft);
-    (world.pair_point(k).y > plane ? in.sum_upper : in.sum_lower) += f;
-    // The upper bed's momentum balance: membership as the step began (the forces' step).
-    const bool up_i = upper_[g.id[pairs.first[k]]], up_j = upper_[g.id[pairs.second[k]]];
-    if (up_i != up_j) {
-      const Vec2 f_on_upper = (up_i ? 1.0 : -1.0) * world.pair_force(k);
-      in.plane += f_on_upper.x;
-      in.plane_y += f_on_upper.y;
+  const double dt = world.dt();
+  // The sums over the pairs and grains are taken in the engine's parts (its two regions and the
+  // pairs joining them), each on the thread whose core holds that part after the step, and added
+  // in part order: the same bits on one thread or two.
+  struct Part {
+    double sum_upper = 0.0, sum_lower = 0.0, plane = 0.0, plane_y = 0.0, flux = 0.0;
+    std::int64_t crossed_up = 0, crossed_down = 0;
+  };
+  std::array<Part, 3> parts{};
+  auto pairs_of = [&](int group) {
+    Part& p = parts[std::size_t(group)];
+    const auto [begin, end] = world.group_pairs(group);
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!pairs.active[k]) continue;
+      // Contact forces are far from overflow: std::hypot's care for it cost a tenth of a step here.
+      const double fn = pairs.fn(k), ft = pairs.ft(k), f = std::sqrt(fn * fn + ft * ft);
+      (world.pair_point(k).y > plane ? p.sum_upper : p.sum_lower) += f;
+      // The upper bed's momentum balance: membership as the step began (the forces' step).
+      const bool up_i = upper_[g.id[pairs.first[k]]], up_j = upper_[g.id[pairs.second[k]]];
+      if (up_i != up_j) {
+        const Vec2 f_on_upper = (up_i ? 1.0 : -1.0) * world.pair_force(k);
+        p.plane += f_on_upper.x;
+        p.plane_y += f_on_upper.y;
+      }
     }
-  }
+  };
+  // Grains crossing the plane carry their momentum across it.
+  auto grains_of = [&](int region) {
+    Part& p = parts[std::size_t(region)];
+    const auto [begin, end] = world.region_grains(region);
+    for (std::size_t i = begin; i < end; ++i) {
+      const bool now = g.pos[i].y > plane;
+      std::uint8_t& was = upper_[g.id[i]];
+      if (now == bool(was)) continue;
+      p.flux += (now ? 1.0 : -1.0) * g.vel[i].vx / g.inverse[i].mass / dt;
+      (now ? p.crossed_up : p.crossed_down) += 1;
+      was = now;
+    }
+  };
+  // Before the grains' membership is updated below, as for the pairs.
   const ContactSet& wc = world.wall_contacts();
   for (std::size_t k = 0; k < wc.size(); ++k) {
     if (!wc.active[k] || !upper_[g.id[wc.first[k]]]) continue;
@@ -155,15 +185,30 @@ void ShearBoxProbes::after_step(const World& world) {
     else if (w == walls_.upper_right) in.right += fx;
     else in.lips += fx;
   }
-  // Grains crossing the plane carry their momentum across it.
-  const double dt = world.dt();
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const bool now = g.pos[i].y > plane;
-    std::uint8_t& was = upper_[g.id[i]];
-    if (now == bool(was)) continue;
-    in.flux += (now ? 1.0 : -1.0) * g.vel[i].vx / g.inverse[i].mass / dt;
-    (now ? in.crossed_up : in.crossed_down) += 1;
-    was = now;
+#pragma omp parallel num_threads(2) if (world.threaded())
+  {
+    const int t = omp_get_thread_num();
+    if (omp_get_num_threads() == 1) {
+      pairs_of(0), pairs_of(1), pairs_of(2);
+    } else if (t < 2) {
+      pairs_of(t);
+      if (t == 0) pairs_of(2);
+    }
+#pragma omp barrier
+    if (omp_get_num_threads() == 1) {
+      grains_of(0), grains_of(1);
+    } else if (t < 2) {
+      grains_of(t);
+    }
+  }
+  for (const Part& p : parts) {
+    in.sum_upper += p.sum_upper;
+    in.sum_lower += p.sum_lower;
+    in.plane += p.plane;
+    in.plane_y += p.plane_y;
+    in.flux += p.flux;
+    in.crossed_up += p.crossed_up;
+    in.crossed_down += p.crossed_down;
   }
   if (world.step_count() % spec_.fast_sample_every == 0) sample_fast_grains(world);
 }
