@@ -52,6 +52,11 @@ struct ContactSet {
   void for_each_array(F&& f) const {
     const_cast<ContactSet*>(this)->for_each_array([&](const auto& v) { f(v); });
   }
+  // What a candidate carries from step to step (all a new list holds besides its identities).
+  template <class F>
+  void for_each_history_array(F&& f) {
+    f(xi), f(dash_n), f(dash_t);
+  }
   // Every array but the candidate's identity (first, second).
   template <class F>
   void for_each_state_array(F&& f) {

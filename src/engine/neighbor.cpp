@@ -336,7 +336,10 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   bucket(pair_key, 2 * first, key_offsets, pair_order);
   colouring.pair_offsets.resize(std::size_t(first) + 1);
   for (std::size_t c = 0; c <= first; ++c) colouring.pair_offsets[c] = key_offsets[2 * c];
-  pairs.permute(pair_order);
+  // A new list is zero but for its identities and history (NeighborList::rebuild): only those move.
+  permute_by(pairs.first, pair_order);
+  permute_by(pairs.second, pair_order);
+  pairs.for_each_history_array([&](auto& v) { permute_by(v, pair_order); });
   bucket(wall_colour, first, colouring.wall_offsets, colouring.wall_order);
 }
 

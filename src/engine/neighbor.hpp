@@ -58,7 +58,8 @@ class NeighborList {
 
 // Greedy colouring of the candidates (pairs first, then wall contacts) in list order, with the
 // regions split at colouring.split; the pairs are then stored colour by colour, and within a
-// colour those that `lead` marks (by list index) first.
+// colour those that `lead` marks (by list index) first. For a new list: only the pairs' identities
+// and history are reordered, the other arrays must be all zero.
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
                      Colouring& colouring, const std::vector<std::uint8_t>* lead = nullptr);
 
