@@ -14,37 +14,30 @@ trap 'rm -rf "$work"' EXIT
 explicit=(--set integrator.scheme=explicit --set integrator.stability_limit=warn --set simulation.time_step=2.5e-5
           --set output.interval=5e-4)
 status=0
-for variant in implicit explicit; do
-  extra=()
-  [[ "$variant" == explicit ]] && extra=("${explicit[@]}")
+# run_both NAME CONFIG EXPECTED_CSV [OPTIONS...]: the configuration on 1 and on 2 threads, then
+# every CSV of the two runs compared byte for byte.
+run_both() {
+  local name="$1" config="$2" expected="$3"
+  shift 3
   for t in 1 2; do
-    "$shearbox" run "$here/threads-check.toml" --out "$work/$variant-t$t" --force --quiet --threads "$t" "${extra[@]}" \
-      > "$work/$variant-t$t.log" 2>&1 || { cat "$work/$variant-t$t.log"; exit 1; }
+    "$shearbox" run "$config" --out "$work/$name-t$t" --force --quiet --threads "$t" "$@" \
+      > "$work/$name-t$t.log" 2>&1 || { cat "$work/$name-t$t.log"; exit 1; }
   done
-  for f in "$work/$variant-t1"/*.csv; do
-    name="$(basename "$f")"
-    if cmp -s "$f" "$work/$variant-t2/$name"; then
-      echo "identical ($variant): $name ($(wc -l < "$f") lines)"
+  for f in "$work/$name-t1"/*.csv; do
+    local csv
+    csv="$(basename "$f")"
+    if cmp -s "$f" "$work/$name-t2/$csv"; then
+      echo "identical ($name): $csv ($(wc -l < "$f") lines)"
     else
-      echo "DIFFERENT ($variant): $name with 1 and 2 threads"; cmp "$f" "$work/$variant-t2/$name" || true; status=1
+      echo "DIFFERENT ($name): $csv with 1 and 2 threads"; cmp "$f" "$work/$name-t2/$csv" || true; status=1
     fi
   done
-  [[ -f "$work/$variant-t1/trajectories.csv" ]] || { echo "no trajectories.csv written ($variant)"; status=1; }
-done
+  [[ -f "$work/$name-t1/$expected" ]] || { echo "no $expected written ($name)"; status=1; }
+}
+run_both implicit "$here/threads-check.toml" trajectories.csv
+run_both explicit "$here/threads-check.toml" trajectories.csv "${explicit[@]}"
 # The paper's shear box, reduced to 1 200 grains (enough for two threads) and 0.2 mm of shear: its
 # probes also sum over the pairs and grains on both threads.
-box=(--set shear_box.grain_count=1200 --set shear_box.consolidation=0.1 --set shear_box.shear_distance=2e-4)
-for t in 1 2; do
-  "$shearbox" run "$here/../configs/paper.toml" --out "$work/box-t$t" --force --quiet --threads "$t" "${box[@]}" \
-    > "$work/box-t$t.log" 2>&1 || { cat "$work/box-t$t.log"; exit 1; }
-done
-for f in "$work/box-t1"/*.csv; do
-  name="$(basename "$f")"
-  if cmp -s "$f" "$work/box-t2/$name"; then
-    echo "identical (shear box): $name ($(wc -l < "$f") lines)"
-  else
-    echo "DIFFERENT (shear box): $name with 1 and 2 threads"; cmp "$f" "$work/box-t2/$name" || true; status=1
-  fi
-done
-[[ -f "$work/box-t1/timeseries.csv" ]] || { echo "no timeseries.csv written (shear box)"; status=1; }
+run_both shear-box "$here/../configs/paper.toml" timeseries.csv \
+  --set shear_box.grain_count=1200 --set shear_box.consolidation=0.1 --set shear_box.shear_distance=2e-4
 exit $status
