@@ -42,7 +42,7 @@ struct ContactSet {
   // Overlap of this step, m, from the first body's radius r_i: the arm is r_i - delta/2.
   double overlap(std::size_t k, double r_i) const { return 2.0 * (r_i - arm_i[k]); }
 
-  // Calls f on every array, so that resizing, reordering and checkpoints cannot miss one.
+  // Calls f on every array, so that resizing and checkpoints cannot miss one.
   template <class F>
   void for_each_array(F&& f) {
     f(first), f(second);
@@ -72,8 +72,6 @@ struct ContactSet {
   void clear(std::size_t k) {
     for_each_state_array([k](auto& v) { v[k] = {}; });
   }
-  // Reorders every array (new index k takes old index order[k]).
-  void permute(const std::vector<std::uint32_t>& order);
 };
 
 // Contact order for the Gauss-Seidel sweeps. The grains are split in two regions by index, below
@@ -84,9 +82,9 @@ struct ContactSet {
 // twice in a colour (pairs and wall contacts together). The order is group by group, colour by
 // colour, pairs then wall contacts; within a colour the pairs touching when the list was built
 // come first (so that the kernels skip runs of pairs apart), each part in list order. It depends
-// only on the list and its history, never on the number of threads: two threads may take the two regions at once (they share no
-// grain) and then the joining group, and a colour may be split among threads, without changing
-// a bit of the result.
+// only on the list and its history, never on the number of threads: two threads may take the two
+// regions at once (they share no grain) and then the joining group, and a colour may be split
+// among threads, without changing a bit of the result.
 struct Colouring {
   static constexpr std::size_t kGroups = 3;  // region 0, region 1, joining both
   std::vector<std::uint32_t> pair_offsets;  // colour c holds pairs [pair_offsets[c], pair_offsets[c+1])

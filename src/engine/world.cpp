@@ -109,10 +109,9 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
 // region by region and added in a fixed order: the result does not depend on the number of
 // threads.
 void World::step(bool complete) {
-  const bool stale = moves_measured_
-                         ? neighbors_.stale_after(grains_.size(), std::max(region_move2_[0], region_move2_[1]), walls_)
-                         : neighbors_.stale(grains_, walls_);
-  if (force_rebuild_ || stale) {
+  const double move2 = std::max(region_drift_[0].move2, region_drift_[1].move2);
+  if (force_rebuild_ || (moves_measured_ ? neighbors_.stale_after(grains_.size(), move2, walls_)
+                                         : neighbors_.stale(grains_, walls_))) {
     complete_step();  // the pending finish needs the list it was computed on
     neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_);
     // A pair's law depends only on its grains' materials: found once a list, not every step.
@@ -149,7 +148,7 @@ void World::step(bool complete) {
     pending_sums_ = step_sums_;  // the walls' terms; the pairs' come with the next step
     pairs_pending_ = true;
   }
-  bool finite = region_finite_[0] && region_finite_[1];
+  bool finite = region_drift_[0].finite && region_drift_[1].finite;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     walls_[w].force = wall_loads_[0][w].force + wall_loads_[1][w].force;
     walls_[w].torque = wall_loads_[0][w].torque + wall_loads_[1][w].torque;
@@ -225,7 +224,7 @@ void World::start_step(int region) {
   const double dt = settings_.dt;
   const Vec2 g = settings_.gravity;
   const auto [begin, end] = region_grains(region);
-  if (settings_.integrator.vector_kernel && avx512_available()) {
+  if (vector_kernels()) {
     start_grains_avx512(grains_.vel.data(), vel_old_.data(), begin, end, dt, g);
   } else {
     start_grains_scalar(grains_.vel.data(), vel_old_.data(), begin, end, dt, g);
@@ -313,7 +312,7 @@ void World::apply_springs(bool team) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, settings_.integrator.warm_start);
-  const bool vector = settings_.integrator.vector_kernel && avx512_available();
+  const bool vector = vector_kernels();
   auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
     if (vector) {
       spring_pairs_avx512(view, begin, end);
@@ -339,7 +338,7 @@ void World::solve_dashpots_implicit(bool team) {
   const double dt = settings_.dt;
   const IntegratorSettings& set = settings_.integrator;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, set.warm_start);
-  const bool vector = set.vector_kernel && avx512_available();
+  const bool vector = vector_kernels();
   auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
     return vector ? sweep_pairs_avx512(view, begin, end) : sweep_pairs_scalar(view, begin, end);
   };
@@ -391,7 +390,7 @@ void World::apply_forces_explicit(bool team) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, false, vel_old_.data());
-  const bool vector = settings_.integrator.vector_kernel && avx512_available();
+  const bool vector = vector_kernels();
   const bool fused = pairs_pending_;
   auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
     if (fused) {
@@ -449,7 +448,7 @@ void World::finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, 
 EnergyLedger World::finish_pairs(int group) {
   const PairView view = PairView::of(pairs_, grains_, laws_, settings_.dt, false, vel_old_.data());
   const Velocity* start = settings_.integrator.scheme == Scheme::implicit_dashpots ? vel_old_.data() : nullptr;
-  const bool vector = settings_.integrator.vector_kernel && avx512_available();
+  const bool vector = vector_kernels();
   FinishSums sums;
   for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c) {
     const std::size_t begin = colouring_.pair_offsets[c], end = colouring_.pair_offsets[c + 1];
@@ -489,13 +488,10 @@ void World::finish_walls(int region) {
 void World::drift(int region) {
   const auto [begin, end] = region_grains(region);
   const Position* ref = neighbors_.reference_positions().data();  // sized as the grains: step() rebuilt
-  const DriftResult r = settings_.integrator.vector_kernel && avx512_available()
-                            ? drift_grains_avx512(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref,
-                                                  begin, end, settings_.dt)
-                            : drift_grains_scalar(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref,
-                                                  begin, end, settings_.dt);
-  region_finite_[std::size_t(region)] = r.finite;
-  region_move2_[std::size_t(region)] = r.move2;
+  region_drift_[std::size_t(region)] =
+      vector_kernels()
+          ? drift_grains_avx512(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref, begin, end, settings_.dt)
+          : drift_grains_scalar(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref, begin, end, settings_.dt);
 }
 
 double World::kinetic_energy() const {

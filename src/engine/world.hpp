@@ -18,6 +18,7 @@
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
 #include "engine/energy.hpp"
+#include "engine/grain_kernels.hpp"
 #include "engine/grains.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/pair_kernels.hpp"
@@ -147,6 +148,8 @@ class World {
   template <class PairRun, class WallVisit>
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   std::pair<std::size_t, std::size_t> region_walls(int region) const;
+  // The AVX-512 kernels, unless the settings ask for the scalar loops (the same bits).
+  bool vector_kernels() const { return settings_.integrator.vector_kernel && avx512_available(); }
 
   Grains grains_;
   Walls walls_;
@@ -179,11 +182,10 @@ class World {
   double time_ = 0.0;
   std::uint64_t step_count_ = 0;
   bool force_rebuild_ = true;
-  std::array<std::uint8_t, 2> region_finite_{1, 1};  // drift's verdict per region
-  // The largest squared move, m^2, of a region's grains from the neighbour list's reference
-  // positions, measured by drift as it moves them (so that no thread reads the other's grains to
-  // decide on a rebuild); valid while moves_measured_.
-  std::array<double, 2> region_move2_{0.0, 0.0};
+  // What each region's drift found: whether it wrote only finite values, and its grains' largest
+  // squared move from the neighbour list's reference positions (measured as it moves them, so
+  // that no thread reads the other's grains to decide on a rebuild; valid while moves_measured_).
+  std::array<DriftResult, 2> region_drift_{};
   bool moves_measured_ = false;
   bool last_step_finite_ = true;
 };
