@@ -4,14 +4,13 @@
 
 #include <algorithm>
 
+#include "engine/avx512.hpp"
 #include "engine/grain_kernels.hpp"
 
 namespace shearbox {
 
 static_assert(sizeof(Velocity) == 3 * sizeof(double) && sizeof(Position) == 2 * sizeof(double),
               "grains are read as 3 and 2 doubles");
-
-#define SHEARBOX_AVX512 __attribute__((target("avx512f,avx512dq,avx2,bmi2")))
 
 SHEARBOX_AVX512 void start_grains_avx512(Velocity* vel, Velocity* vel_old, std::size_t begin, std::size_t end,
                                          double dt, Vec2 g) {

@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "engine/avx512.hpp"
+
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
 #include "engine/energy.hpp"
@@ -89,7 +91,5 @@ void explicit_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size
                                  FinishSums& sums);
 void explicit_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
 
-// True when this processor runs the AVX-512 kernels.
-bool avx512_available();
 
 }  // namespace shearbox

@@ -31,8 +31,6 @@ bool avx512_available() {
 
 namespace {
 
-#define SHEARBOX_AVX512 __attribute__((target("avx512f,avx512dq,avx2,bmi2")))
-
 SHEARBOX_AVX512 inline __m512d neg(__m512d x) { return _mm512_xor_pd(x, _mm512_set1_pd(-0.0)); }
 SHEARBOX_AVX512 inline __m512d abs(__m512d x) { return _mm512_andnot_pd(_mm512_set1_pd(-0.0), x); }
 // std::max(a, b) is (a < b) ? b : a, which is not what vmaxpd returns for equal zeros or NaN.
