@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 #include "engine/world.hpp"
 
@@ -67,7 +68,7 @@ void BM_ContactForces(benchmark::State& state) {
   World w = make_bed(grains_arg(state), Scheme::explicit_euler);
   for (auto _ : state) {
     w.step();
-    benchmark::DoNotOptimize(w.grains().vel.data());
+    benchmark::DoNotOptimize(std::as_const(w).grains().vel.data());
   }
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(w.grains().size()));
   state.counters["candidates_per_grain"] = double(w.pairs().size()) / double(w.grains().size());
@@ -92,7 +93,7 @@ void BM_Integrator(benchmark::State& state) {
   const std::uint64_t sweeps0 = w.solver_stats().sweeps, steps0 = w.solver_stats().steps;
   for (auto _ : state) {
     w.step();
-    benchmark::DoNotOptimize(w.grains().vel.data());
+    benchmark::DoNotOptimize(std::as_const(w).grains().vel.data());
   }
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(w.grains().size()));
   state.counters["sweeps_per_step"] =

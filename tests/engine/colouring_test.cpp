@@ -119,15 +119,15 @@ TEST(Colouring, PairsTouchingAtTheRebuildLeadTheirColour) {
   list.rebuild(g, w.walls(), pairs, walls, c);
   std::size_t led = 0, mixed_colours = 0;
   for (std::uint32_t colour = 0; colour < c.colours(); ++colour) {
-    bool others = false, both = false;
+    bool others = false, touching_seen = false;
     for (std::uint32_t k = c.pair_offsets[colour]; k < c.pair_offsets[colour + 1]; ++k) {
       const bool was = touching.count(std::minmax(g.id[pairs.first[k]], g.id[pairs.second[k]])) > 0;
       ASSERT_FALSE(was && others) << "a touching pair after one apart in colour " << colour;
       others = others || !was;
-      both = both || (was && !others);
+      touching_seen = touching_seen || was;
       led += was;
     }
-    mixed_colours += both && others;
+    mixed_colours += touching_seen && others;
   }
   EXPECT_EQ(led, touching.size());  // every touching pair is still a candidate
   EXPECT_GT(mixed_colours, 0u);

@@ -265,15 +265,13 @@ TEST(Determinism, FoldedFinishGivesTheBitsOfCompleteSteps) {
 // must rebuild on the same steps and end with the same bits.
 TEST(Neighbours, DriftMeasuredMovesRebuildOnTheStepsOfAFullScan) {
   World measured = mixed_bed(Scheme::explicit_euler), scanned = mixed_bed(Scheme::explicit_euler);
-  std::uint64_t rebuilds = 0;
   for (int k = 0; k < 3000; ++k) {
     measured.step();
     static_cast<void>(scanned.grains());
     scanned.step();
     ASSERT_EQ(measured.neighbor_list().rebuilds(), scanned.neighbor_list().rebuilds()) << "step " << k;
   }
-  rebuilds = measured.neighbor_list().rebuilds();
-  EXPECT_GT(rebuilds, 3u);
+  EXPECT_GT(measured.neighbor_list().rebuilds(), 3u);
   const Grains &a = std::as_const(measured).grains(), &b = std::as_const(scanned).grains();
   EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
 }
