@@ -180,15 +180,26 @@ bool NeighborList::stale_after(std::size_t grains, double max_grain2, const Wall
     max_wall = std::max(max_wall, length(walls[w].displacement - wall_ref_[w]));
   const double grain_move = std::sqrt(max_grain2);
   // Two grains closing on each other, or a grain and a wall, must not cover the skin.
-  return std::max(2.0 * grain_move, grain_move + max_wall) >= settings_.skin;
+  return std::max(2.0 * grain_move, grain_move + max_wall) >= skin_;
+}
+
+// The steps a list lasts grow about as its skin (grains at a steady speed), so the skin is scaled
+// toward the aim; by the square root of the ratio, so that one short-lived list (a grain kicked
+// hard) does not swing it all the way.
+void NeighborList::adapt_skin(std::uint64_t steps_lasted, double smallest_radius) {
+  const double most = std::max(settings_.skin, std::min(settings_.skin_max, smallest_radius));
+  const double ratio = double(settings_.rebuild_interval) / double(std::max<std::uint64_t>(steps_lasted, 1));
+  skin_ = std::clamp(skin_ * std::sqrt(ratio), settings_.skin, most);
 }
 
 bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs,
-                           ContactSet& wall_contacts, Colouring& colouring) {
+                           ContactSet& wall_contacts, Colouring& colouring, std::uint64_t step, bool went_stale) {
   const std::size_t n = grains.size();
-  const double skin = settings_.skin;
-  double r_max = 0.0;
-  for (double r : grains.radius) r_max = std::max(r_max, r);
+  double r_max = 0.0, r_min = n > 0 ? grains.radius[0] : 0.0;
+  for (double r : grains.radius) r_max = std::max(r_max, r), r_min = std::min(r_min, r);
+  if (went_stale && rebuilds_ > 0) adapt_skin(step - built_at_, r_min);
+  built_at_ = step;
+  const double skin = skin_;
   Grid grid = build_grid(grains, 2.0 * r_max + skin);
 
   // Spatial reordering: grains sorted by cell, so that a cell's grains are neighbours in memory.
@@ -290,7 +301,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
     std::uint32_t colours = 0;
     auto pick = [&](std::uint64_t mask) -> std::uint32_t {
       if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
-                                               "reduce neighbor.skin or the size ratio of the grains");
+                                               "reduce neighbor.skin_max or the size ratio of the grains");
       const auto c = static_cast<std::uint32_t>(std::countr_one(mask));
       colours = std::max(colours, c + 1);
       return c;

@@ -12,14 +12,22 @@
 
 namespace shearbox {
 
+// The skin adapts to how fast the grains move: a list that went stale in fewer steps than
+// `rebuild_interval` is rebuilt with a wider skin, one that lasted longer with a narrower one,
+// between `skin` and `skin_max` (and never above the smallest grain's radius). A settled bed keeps
+// short lists (a wide list that outlives its aim is rebuilt narrower); a collapsing or boiling one
+// is not rebuilt every few steps (docs/performance.md).
+// skin_max = skin keeps the skin fixed.
 struct NeighborSettings {
-  double skin = 1e-4;   // m, extra distance kept in the candidate list
-  int sort_every = 25;  // rebuilds between spatial reorderings of the grains (0: never)
+  double skin = 1e-4;         // m, the least extra distance kept in the candidate list
+  double skin_max = 5e-4;     // m, the most
+  int rebuild_interval = 50;  // steps between rebuilds the skin aims at
+  int sort_every = 25;        // rebuilds between spatial reorderings of the grains (0: never)
 };
 
 class NeighborList {
  public:
-  explicit NeighborList(NeighborSettings settings) : settings_(settings) {}
+  explicit NeighborList(NeighborSettings settings) : settings_(settings), skin_(settings.skin) {}
 
   // True when a grain may have come within reach of one it was not listed with.
   bool stale(const Grains& grains, const Walls& walls) const;
@@ -27,33 +35,49 @@ class NeighborList {
   // at the last build (reference_positions()), found by whoever moved the grains.
   bool stale_after(std::size_t grains, double max_grain_move2, const Walls& walls) const;
   const std::vector<Position>& reference_positions() const { return grain_ref_; }
+  // True when a list wider than the least skin has lasted four times the steps aimed at: the
+  // grains have slowed down (a bed come to rest), and a rebuild narrows the skin.
+  bool outlived(std::uint64_t step) const {
+    return skin_ > settings_.skin && step - built_at_ >= 4 * std::uint64_t(settings_.rebuild_interval);
+  }
 
   // Builds the candidate lists, carrying the history (xi, dashpot forces) of candidates that
-  // persist, and colours them. May reorder the grains; returns true if it did.
+  // persist, and colours them. May reorder the grains; returns true if it did. `step` is the
+  // world's step count; `went_stale` says the grains' moves called for the build (rather than a
+  // change made by hand), so that the steps the old list lasted set the new skin.
   bool rebuild(Grains& grains, const Walls& walls, ContactSet& pairs, ContactSet& wall_contacts,
-               Colouring& colouring);
+               Colouring& colouring, std::uint64_t step, bool went_stale);
 
   std::uint64_t rebuilds() const { return rebuilds_; }
+  double skin() const { return skin_; }  // m, of the current list
   const NeighborSettings& settings() const { return settings_; }
 
-  // Restart support: what decides when the next rebuild and reordering happen.
+  // Restart support: what decides when the next rebuild and reordering happen, and their skin.
   struct State {
     std::vector<Position> grain_ref;
     std::vector<Vec2> wall_ref;
     std::uint64_t rebuilds = 0;
+    double skin = 0.0;
+    std::uint64_t built_at = 0;
   };
-  State state() const { return {grain_ref_, wall_ref_, rebuilds_}; }
+  State state() const { return {grain_ref_, wall_ref_, rebuilds_, skin_, built_at_}; }
   void restore(State s) {
     grain_ref_ = std::move(s.grain_ref);
     wall_ref_ = std::move(s.wall_ref);
     rebuilds_ = s.rebuilds;
+    skin_ = s.skin;
+    built_at_ = s.built_at;
   }
 
  private:
+  void adapt_skin(std::uint64_t steps_lasted, double smallest_radius);
+
   NeighborSettings settings_;
   std::vector<Position> grain_ref_;  // grain positions at the last build
   std::vector<Vec2> wall_ref_;       // wall displacements at the last build
   std::uint64_t rebuilds_ = 0;
+  double skin_;                      // m, of the current list
+  std::uint64_t built_at_ = 0;       // the world's step count at the last build
 };
 
 // Greedy colouring of the candidates (pairs first, then wall contacts) in list order, with the

@@ -110,10 +110,10 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
 // threads.
 void World::step(bool complete) {
   const double move2 = std::max(region_drift_[0].move2, region_drift_[1].move2);
-  if (force_rebuild_ || (moves_measured_ ? neighbors_.stale_after(grains_.size(), move2, walls_)
-                                         : neighbors_.stale(grains_, walls_))) {
+  if (force_rebuild_ || neighbors_.outlived(step_count_) ||
+      (moves_measured_ ? neighbors_.stale_after(grains_.size(), move2, walls_) : neighbors_.stale(grains_, walls_))) {
     complete_step();  // the pending finish needs the list it was computed on
-    neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_);
+    neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
     // A pair's law depends only on its grains' materials: found once a list, not every step.
     for (std::size_t k = 0; k < pairs_.size(); ++k)
       pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));

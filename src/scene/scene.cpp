@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -106,9 +107,12 @@ void read_simulation(ConfigTable& root, Scene& scene) {
     integ->finish();
   }
   if (auto nb = root.table("neighbor")) {
-    scene.settings.neighbor.skin = nb->number("skin", scene.settings.neighbor.skin, Range::positive());
-    scene.settings.neighbor.sort_every =
-        int(nb->integer("sort_every", scene.settings.neighbor.sort_every, Range::between(0, 1e9)));
+    NeighborSettings& n = scene.settings.neighbor;
+    n.skin = nb->number("skin", n.skin, Range::positive());
+    // The widest skin is five times the least unless given (the ratio of the defaults).
+    n.skin_max = nb->number("skin_max", 5.0 * n.skin, Range{n.skin, std::numeric_limits<double>::infinity(), false});
+    n.rebuild_interval = int(nb->integer("rebuild_interval", n.rebuild_interval, Range::between(1, 1e9)));
+    n.sort_every = int(nb->integer("sort_every", n.sort_every, Range::between(0, 1e9)));
     nb->finish();
   }
   read_guards(root, scene);

@@ -168,6 +168,10 @@ const std::vector<BadInput> rows = {
      {"'grains[0].radius': is 0, must be greater than 0"}},
     {"stability_limit_unknown_word", {}, paper, {"integrator.stability_limit=ignore"},
      {"'integrator.stability_limit'", "ignore", "refuse", "warn"}},
+    {"neighbor_skin_max_below_skin", {}, paper, {"neighbor.skin=2e-4", "neighbor.skin_max=1e-4"},
+     {"'neighbor.skin_max'", "0.0001", "0.0002"}},
+    {"neighbor_rebuild_interval_zero", {}, paper, {"neighbor.rebuild_interval=0"},
+     {"'neighbor.rebuild_interval'", "is 0", "1"}},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};

@@ -116,7 +116,7 @@ TEST(Colouring, PairsTouchingAtTheRebuildLeadTheirColour) {
   ASSERT_GT(touching.size(), 500u);
   Colouring c;
   NeighborList list(w.settings().neighbor);
-  list.rebuild(g, w.walls(), pairs, walls, c);
+  list.rebuild(g, w.walls(), pairs, walls, c, 0, false);
   std::size_t led = 0, mixed_colours = 0;
   for (std::uint32_t colour = 0; colour < c.colours(); ++colour) {
     bool others = false, touching_seen = false;
