@@ -27,8 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path run_loaded(const std::string& name, double mu_grains, double mu_walls) {
-  const std::vector<std::string> o{
+fs::path run_loaded(const std::string& name, double mu_grains, double mu_walls, int seed = 1) {
+  const std::vector<std::string> o{fmt::format("simulation.seed={}", seed),
       "shear_box.grain_count=700", "shear_box.width=0.03", "shear_box.shear_plane=0.008", "shear_box.height=0.04",
       "shear_box.consolidation=0.3", "shear_box.shear_distance=2e-3", "shear_box.lid.normal_stress=1000.0",
       "shear_box.lid.loading_time=0.1", fmt::format("interactions.0.mu={}", mu_grains),
@@ -65,11 +65,18 @@ TEST(NormalLoad, LidHoldsItsStressAndThePaperFrictionGivesTheFrictionOfDisks) {
   EXPECT_LT(mu, 0.55) << "residual tau/sigma across the plane";
 }
 
+// One realisation of this small box scatters too much for the published range: seeds 1 to 8 gave
+// 0.06 to 0.18 (2026-12-13, two engines; mean 0.135), so the claim is tested on the mean of three.
 TEST(NormalLoad, FrictionlessDisksStillHaveAMacroscopicFrictionOfAboutOneTenth) {
-  const nlohmann::json r = results(run_loaded("frictionless", 0.0, 0.0));
-  const double mu = r["friction_coefficient_residual"].get<double>();
-  EXPECT_GT(mu, 0.05);
-  EXPECT_LT(mu, 0.15);
+  double sum = 0.0;
+  for (int seed : {1, 2, 3}) {
+    const double mu = results(run_loaded(fmt::format("frictionless_{}", seed), 0.0, 0.0, seed))
+                          ["friction_coefficient_residual"].get<double>();
+    EXPECT_GT(mu, 0.0) << "seed " << seed;
+    sum += mu;
+  }
+  EXPECT_GT(sum / 3.0, 0.05);
+  EXPECT_LT(sum / 3.0, 0.15);
 }
 
 }  // namespace
