@@ -14,6 +14,11 @@
 namespace shearbox {
 namespace {
 
+// Square tiles of cells, kTileCells on a side: the unit of the grains' order in memory and of the
+// colouring, so that a tile's colours are visited one after the other while its grains (a few
+// thousand) stay in the core's cache. A bed no more than kTileCells cells wide and high is one tile.
+constexpr std::size_t kTileCells = 128;
+
 struct Grid {
   double x0 = 0.0, y0 = 0.0, cell = 1.0;
   std::size_t nx = 1, ny = 1;
@@ -25,6 +30,23 @@ struct Grid {
     const auto cx = static_cast<std::size_t>(std::clamp((x - x0) / cell, 0.0, double(nx - 1)));
     const auto cy = static_cast<std::size_t>(std::clamp((y - y0) / cell, 0.0, double(ny - 1)));
     return cy * nx + cx;
+  }
+  std::size_t tiles_x() const { return (nx + kTileCells - 1) / kTileCells; }
+  std::uint32_t tile_of_cell(std::size_t c) const {
+    const std::size_t cx = c % nx, cy = c / nx;
+    return static_cast<std::uint32_t>((cy / kTileCells) * tiles_x() + cx / kTileCells);
+  }
+  // The grains tile by tile (tiles row by row), within a tile cell row by cell row.
+  std::vector<std::uint32_t> tile_order() const {
+    std::vector<std::uint32_t> order;
+    order.reserve(items.size());
+    for (std::size_t ty = 0; ty < ny; ty += kTileCells)
+      for (std::size_t tx = 0; tx < nx; tx += kTileCells)
+        for (std::size_t cy = ty; cy < std::min(ny, ty + kTileCells); ++cy) {
+          const std::size_t from = cy * nx + tx, to = cy * nx + std::min(nx, tx + kTileCells);
+          order.insert(order.end(), items.begin() + start[from], items.begin() + start[to]);
+        }
+    return order;
   }
 };
 
@@ -206,7 +228,7 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   bool reordered = false;
   std::vector<std::uint32_t> new_index;
   if (settings_.sort_every > 0 && rebuilds_ % std::uint64_t(settings_.sort_every) == 0 && n > 0) {
-    const std::vector<std::uint32_t> order = grid.items;  // old index of new index k
+    const std::vector<std::uint32_t> order = grid.tile_order();  // old index of new index k
     grains.permute(order);
     new_index.resize(n);
     for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
@@ -263,7 +285,9 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   start_state(wall_contacts, wall_history, walls_touching);
   start_state(pairs, pair_history, pairs_touching);
   colouring.split = balanced_split(n, pairs, pairs_touching, wall_contacts, walls_touching);
-  colour_contacts(n, pairs, wall_contacts, colouring, &pairs_touching);
+  std::vector<std::uint32_t> tile(n);
+  for (std::size_t i = 0; i < n; ++i) tile[i] = grid.tile_of_cell(grid.cell_of[i]);
+  colour_contacts(n, pairs, wall_contacts, colouring, &pairs_touching, &tile);
 
   grain_ref_ = grains.pos;
   wall_ref_.resize(walls.size());
@@ -285,19 +309,51 @@ std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const std::
 }
 
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
-                     Colouring& colouring, const std::vector<std::uint8_t>* lead) {
+                     Colouring& colouring, const std::vector<std::uint8_t>* lead,
+                     const std::vector<std::uint32_t>* tiles) {
   const std::uint32_t split = colouring.split;
   auto region = [&](std::uint32_t i) { return i < split ? 0u : 1u; };
+  std::uint32_t tile_count = 1;
+  if (tiles)
+    for (std::uint32_t t : *tiles) tile_count = std::max(tile_count, t + 1);
+  auto tile = [&](std::uint32_t i) { return tiles ? (*tiles)[i] : 0u; };
+  // Colouring groups, in visiting order: within each region, tile by tile, the pairs within the
+  // tile (and its grains' wall contacts) then the pairs joining it to a tile before it; then the
+  // pairs joining the two regions.
+  const std::uint32_t per_region = 2 * tile_count, joining = 2 * per_region, groups = joining + 1;
   auto pair_group = [&](std::size_t k) {
-    const unsigned a = region(pairs.first[k]), b = region(pairs.second[k]);
-    return a == b ? a : 2u;
+    const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+    if (region(i) != region(j)) return joining;
+    const std::uint32_t ti = tile(i), tj = tile(j);
+    return region(i) * per_region + (ti == tj ? 2 * ti : 2 * std::max(ti, tj) + 1);
   };
+  auto wall_group = [&](std::size_t k) {
+    const std::uint32_t i = wall_contacts.first[k];
+    return region(i) * per_region + 2 * tile(i);
+  };
+  // A counting sort of the candidates by key (0 .. keys - 1), list order within a key.
+  auto bucket = [](const std::vector<std::uint32_t>& key, std::uint32_t keys, std::vector<std::uint32_t>& offsets,
+                   std::vector<std::uint32_t>& order) {
+    offsets.assign(std::size_t(keys) + 1, 0);
+    for (std::uint32_t c : key) ++offsets[std::size_t(c) + 1];
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    order.resize(key.size());
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t k = 0; k < key.size(); ++k) order[fill[key[k]]++] = static_cast<std::uint32_t>(k);
+  };
+  std::vector<std::uint32_t> pair_key(pairs.size()), wall_key(wall_contacts.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) pair_key[k] = pair_group(k);
+  for (std::size_t k = 0; k < wall_contacts.size(); ++k) wall_key[k] = wall_group(k);
+  std::vector<std::uint32_t> pair_groups, pairs_by_group, wall_groups, walls_by_group;
+  bucket(pair_key, groups, pair_groups, pairs_by_group);
+  bucket(wall_key, groups, wall_groups, walls_by_group);
+
   // Greedy colouring, group by group; colours are numbered across the groups.
   std::vector<std::uint64_t> used(grain_count, 0);
   std::vector<std::uint32_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
   std::uint32_t first = 0;
-  for (unsigned group = 0; group < Colouring::kGroups; ++group) {
-    colouring.group_begin[group] = first;
+  for (std::uint32_t group = 0; group < groups; ++group) {
+    if (group % per_region == 0 && group <= joining) colouring.group_begin[group / per_region] = first;
     std::uint32_t colours = 0;
     auto pick = [&](std::uint64_t mask) -> std::uint32_t {
       if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
@@ -306,42 +362,32 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
       colours = std::max(colours, c + 1);
       return c;
     };
-    std::fill(used.begin(), used.end(), 0);
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      if (pair_group(k) != group) continue;
-      const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+    for (std::uint32_t m = pair_groups[group]; m < pair_groups[group + 1]; ++m) {
+      const std::uint32_t k = pairs_by_group[m], i = pairs.first[k], j = pairs.second[k];
       const std::uint32_t c = pick(used[i] | used[j]);
       pair_colour[k] = first + c;
       used[i] |= std::uint64_t(1) << c;
       used[j] |= std::uint64_t(1) << c;
     }
-    if (group < 2) {  // a wall contact belongs to its grain's region
-      for (std::size_t k = 0; k < wall_contacts.size(); ++k) {
-        const std::uint32_t i = wall_contacts.first[k];
-        if (region(i) != group) continue;
-        const std::uint32_t c = pick(used[i]);
-        wall_colour[k] = first + c;
-        used[i] |= std::uint64_t(1) << c;
-      }
+    for (std::uint32_t m = wall_groups[group]; m < wall_groups[group + 1]; ++m) {
+      const std::uint32_t k = walls_by_group[m], i = wall_contacts.first[k];
+      const std::uint32_t c = pick(used[i]);
+      wall_colour[k] = first + c;
+      used[i] |= std::uint64_t(1) << c;
     }
+    // The next group starts with no colour used: clear only the grains this one touched.
+    for (std::uint32_t m = pair_groups[group]; m < pair_groups[group + 1]; ++m)
+      used[pairs.first[pairs_by_group[m]]] = used[pairs.second[pairs_by_group[m]]] = 0;
+    for (std::uint32_t m = wall_groups[group]; m < wall_groups[group + 1]; ++m)
+      used[wall_contacts.first[walls_by_group[m]]] = 0;
     first += colours;
   }
   colouring.group_begin[Colouring::kGroups] = first;
-  // A counting sort of the candidates by key (0 .. keys - 1), list order within a key.
-  auto bucket = [](const std::vector<std::uint32_t>& colour, std::uint32_t keys, std::vector<std::uint32_t>& offsets,
-                   std::vector<std::uint32_t>& order) {
-    offsets.assign(std::size_t(keys) + 1, 0);
-    for (std::uint32_t c : colour) ++offsets[std::size_t(c) + 1];
-    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-    order.resize(colour.size());
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-    for (std::size_t k = 0; k < colour.size(); ++k) order[fill[colour[k]]++] = static_cast<std::uint32_t>(k);
-  };
   // Stored colour by colour; within a colour the pairs that `lead` marks first, then the others,
   // each part in list order. The order within a colour changes no velocity (no grain is twice in
   // a colour); the kernels skip eight pairs at once where none touches, so the pairs touching
   // when the list is built go first.
-  std::vector<std::uint32_t> pair_key(pairs.size()), key_offsets, pair_order;
+  std::vector<std::uint32_t> key_offsets, pair_order;
   for (std::size_t k = 0; k < pairs.size(); ++k)
     pair_key[k] = 2 * pair_colour[k] + (lead && !(*lead)[k] ? 1u : 0u);
   bucket(pair_key, 2 * first, key_offsets, pair_order);

@@ -81,11 +81,13 @@ class NeighborList {
 };
 
 // Greedy colouring of the candidates (pairs first, then wall contacts) in list order, with the
-// regions split at colouring.split; the pairs are then stored colour by colour, and within a
-// colour those that `lead` marks (by list index) first. For a new list: only the pairs' identities
-// and history are reordered, the other arrays must be all zero.
+// regions split at colouring.split, and within a region tile by tile (`tiles`: each grain's tile,
+// numbered in the grains' order; none: one tile); the pairs are then stored colour by colour, and
+// within a colour those that `lead` marks (by list index) first. For a new list: only the pairs'
+// identities and history are reordered, the other arrays must be all zero.
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
-                     Colouring& colouring, const std::vector<std::uint8_t>* lead = nullptr);
+                     Colouring& colouring, const std::vector<std::uint8_t>* lead = nullptr,
+                     const std::vector<std::uint32_t>* tiles = nullptr);
 
 // Where to split the grains [0, n) in two regions of about equal contact work: each candidate
 // counts 1 for its geometry and 2 more if it touched at the last step (the sweeps' work), on the

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <utility>
 #include <vector>
@@ -79,6 +80,42 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   // pairs join them.
   EXPECT_GT(joining, 0u);
   EXPECT_LT(joining, pairs.size() / 10);
+}
+
+// A bed wider than a tile (128 cells, 141 mm here) is coloured tile by tile, so that a colour's
+// grains lie within a tile or two, not across the bed: a colour of the 600 mm wide hex bed spans
+// at most two tiles' width, and the colours are visited from one end of the bed to the other.
+TEST(Colouring, WideBedIsColouredTileByTile) {
+  constexpr std::size_t kRows = 20, kCols = 600;
+  const double width = 2.0 * kRadius * double(kCols) + kRadius;
+  Grains g;
+  for (std::size_t j = 0; j < kRows; ++j)
+    for (std::size_t i = 0; i < kCols; ++i)
+      g.add({kRadius + 2.0 * kRadius * double(i) + (j % 2 ? kRadius : 0.0), kRadius + std::sqrt(3.0) * kRadius * double(j)},
+            {}, kRadius, kDensity, 0);
+  Walls walls{Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
+  World w(std::move(g), std::move(walls), paper_laws(), settings(1e-4, {0.0, -9.81}));
+  w.step();  // the first build reorders the grains into tile order
+  const Colouring& c = w.colouring();
+  const ContactSet& pairs = w.pairs();
+  const double tile = 128.0 * (2.0 * kRadius + w.neighbor_list().skin());  // cells of the largest reach
+  double previous_centre = -1.0;
+  std::size_t backwards = 0;
+  for (std::uint32_t colour = 0; colour < c.colours(); ++colour) {
+    double lo = width, hi = 0.0;
+    for (std::uint32_t k = c.pair_offsets[colour]; k < c.pair_offsets[colour + 1]; ++k)
+      for (std::uint32_t i : {pairs.first[k], pairs.second[k]}) {
+        lo = std::min(lo, w.grains().pos[i].x);
+        hi = std::max(hi, w.grains().pos[i].x);
+      }
+    if (hi < lo) continue;
+    EXPECT_LT(hi - lo, 2.0 * tile) << "colour " << colour;
+    // Region 1 starts again from its own first tile; the joining colours sit at the split.
+    backwards += (lo + hi) / 2.0 < previous_centre - tile;
+    previous_centre = (lo + hi) / 2.0;
+  }
+  EXPECT_GT(c.colours(), 40u);  // four tiles and more, each with its own colours
+  EXPECT_LE(backwards, 2u);
 }
 
 // The split is the first grain at which region 0 holds half the work: a candidate counts 1, and
