@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   if (scheme == "explicit") s.integrator.scheme = Scheme::explicit_euler;
   World w(std::move(g), std::move(walls), laws, s);
   w.run(warmup);
-  const std::uint64_t sweeps0 = w.solver_stats().sweeps;
+  const std::uint64_t sweeps0 = w.solver_stats().sweeps, rebuilds0 = w.neighbor_list().rebuilds();
   const auto start = std::chrono::steady_clock::now();
   w.run(steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -63,10 +63,12 @@ int main(int argc, char** argv) {
   const double peak_bytes = double(usage.ru_maxrss) * 1024.0;
   const double grain_steps = double(n) * double(steps);
   std::printf("grains=%zu steps=%llu seconds=%.3f particle_steps_per_s=%.4g ns_per_grain_step=%.1f "
-              "peak_bytes_per_grain=%.0f sweeps_per_step=%.2f candidates_per_grain=%.2f threads=%d scheme=%s dt=%g\n",
+              "peak_bytes_per_grain=%.0f sweeps_per_step=%.2f candidates_per_grain=%.2f rebuilds=%llu threads=%d scheme=%s "
+              "dt=%g\n",
               n, static_cast<unsigned long long>(steps), seconds, grain_steps / seconds, 1e9 * seconds / grain_steps,
               peak_bytes / double(n), double(w.solver_stats().sweeps - sweeps0) / double(steps),
-              double(w.pairs().size() + w.wall_contacts().size()) / double(n), omp_get_max_threads(), scheme.c_str(),
+              double(w.pairs().size() + w.wall_contacts().size()) / double(n),
+              static_cast<unsigned long long>(w.neighbor_list().rebuilds() - rebuilds0), omp_get_max_threads(), scheme.c_str(),
               w.dt());
   return 0;
 }
