@@ -57,11 +57,16 @@ struct ContactSet {
   void for_each_history_array(F&& f) {
     f(xi), f(dash_n), f(dash_t);
   }
+  // What a step finds afresh (the geometry, springs, the scheme's own, law and flags).
+  template <class F>
+  void for_each_step_array(F&& f) {
+    f(nx), f(ny), f(arm_i), f(arm_j), f(spring_n), f(spring_t), f(gain_n), f(gain_t), f(law), f(active), f(sliding);
+  }
   // Every array but the candidate's identity (first, second).
   template <class F>
   void for_each_state_array(F&& f) {
-    f(xi), f(dash_n), f(dash_t), f(nx), f(ny), f(arm_i), f(arm_j), f(spring_n), f(spring_t);
-    f(gain_n), f(gain_t), f(law), f(active), f(sliding);
+    for_each_history_array(f);
+    for_each_step_array(f);
   }
 
   // Every array sized n, all values zero (no contact, no history).

@@ -175,11 +175,11 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
   }, 4);
 }
 
-// Every array but the identities zero (no contact), then the history of the candidates that
-// persist; `touching` tells which of them were in contact at the last step.
-void start_state(ContactSet& set, const HistoryIndex& history, std::vector<std::uint8_t>& touching) {
+// The history arrays sized as the identities, zero but for the candidates that persist;
+// `touching` tells which of them were in contact at the last step.
+void start_history(ContactSet& set, const HistoryIndex& history, std::vector<std::uint8_t>& touching) {
   const std::size_t n = set.first.size();
-  set.for_each_state_array([n](auto& v) { v.assign(n, {}); });
+  set.for_each_history_array([n](auto& v) { v.assign(n, {}); });
   apply_history(set, history, touching);
 }
 
@@ -222,10 +222,17 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   if (went_stale && rebuilds_ > 0) adapt_skin(step - built_at_, r_min);
   built_at_ = step;
   const double skin = skin_;
+  // Memory at a rebuild: the old lists' per-step arrays are given back before their history is
+  // taken and the rest once it is; the grid and the history live only until the new lists hold
+  // it; the new per-step arrays are made after the colouring's work arrays are gone (the colouring
+  // moves only identities and history). So the rebuild's peak stays near the lists' own size.
+  std::vector<std::uint8_t> pairs_touching, walls_touching;
+  std::vector<std::uint32_t> tile(n);
+  bool reordered = false;
+  {
   Grid grid = build_grid(grains, 2.0 * r_max + skin);
 
   // Spatial reordering: grains sorted by cell, so that a cell's grains are neighbours in memory.
-  bool reordered = false;
   std::vector<std::uint32_t> new_index;
   if (settings_.sort_every > 0 && rebuilds_ % std::uint64_t(settings_.sort_every) == 0 && n > 0) {
     const std::vector<std::uint32_t> order = grid.tile_order();  // old index of new index k
@@ -236,8 +243,20 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
     reordered = true;
   }
   const std::vector<std::uint32_t>* remap = reordered ? &new_index : nullptr;
+  auto release = [](auto& v) {
+    v.clear();
+    v.shrink_to_fit();
+  };
+  for (ContactSet* set : {&pairs, &wall_contacts})  // all but what the history is taken from
+    set->for_each_step_array([&](auto& v) {
+      if (static_cast<const void*>(&v) != static_cast<const void*>(&set->active)) release(v);
+    });
   const HistoryIndex pair_history = collect_history(pairs, n, remap, true);
   const HistoryIndex wall_history = collect_history(wall_contacts, n, remap, false);
+  for (ContactSet* set : {&pairs, &wall_contacts}) {
+    set->for_each_history_array(release);
+    release(set->active);
+  }
 
   // Grain pairs: each grain lists its partners of higher index, ascending.
   auto pairs_of = [&](std::size_t i, auto&& take) {
@@ -281,13 +300,16 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   };
   build_identities(wall_contacts, n, walls_of);
 
-  std::vector<std::uint8_t> pairs_touching, walls_touching;
-  start_state(wall_contacts, wall_history, walls_touching);
-  start_state(pairs, pair_history, pairs_touching);
-  colouring.split = balanced_split(n, pairs, pairs_touching, wall_contacts, walls_touching);
-  std::vector<std::uint32_t> tile(n);
+  start_history(wall_contacts, wall_history, walls_touching);
+  start_history(pairs, pair_history, pairs_touching);
   for (std::size_t i = 0; i < n; ++i) tile[i] = grid.tile_of_cell(grid.cell_of[i]);
+  }
+  colouring.split = balanced_split(n, pairs, pairs_touching, wall_contacts, walls_touching);
   colour_contacts(n, pairs, wall_contacts, colouring, &pairs_touching, &tile);
+  for (ContactSet* set : {&pairs, &wall_contacts}) {
+    const std::size_t m = set->size();
+    set->for_each_step_array([m](auto& v) { v.assign(m, {}); });
+  }
 
   grain_ref_ = grains.pos;
   wall_ref_.resize(walls.size());
@@ -393,7 +415,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   bucket(pair_key, 2 * first, key_offsets, pair_order);
   colouring.pair_offsets.resize(std::size_t(first) + 1);
   for (std::size_t c = 0; c <= first; ++c) colouring.pair_offsets[c] = key_offsets[2 * c];
-  // A new list is zero but for its identities and history (NeighborList::rebuild): only those move.
+  // A new list holds only its identities and history (NeighborList::rebuild): only those move.
   permute_by(pairs.first, pair_order);
   permute_by(pairs.second, pair_order);
   pairs.for_each_history_array([&](auto& v) { permute_by(v, pair_order); });

@@ -84,7 +84,7 @@ class NeighborList {
 // regions split at colouring.split, and within a region tile by tile (`tiles`: each grain's tile,
 // numbered in the grains' order; none: one tile); the pairs are then stored colour by colour, and
 // within a colour those that `lead` marks (by list index) first. For a new list: only the pairs'
-// identities and history are reordered, the other arrays must be all zero.
+// identities and history are reordered, the other arrays must be empty or all zero.
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
                      Colouring& colouring, const std::vector<std::uint8_t>* lead = nullptr,
                      const std::vector<std::uint32_t>* tiles = nullptr);
