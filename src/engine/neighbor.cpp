@@ -221,6 +221,7 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   for (double r : grains.radius) r_max = std::max(r_max, r), r_min = std::min(r_min, r);
   if (went_stale && rebuilds_ > 0) adapt_skin(step - built_at_, r_min);
   built_at_ = step;
+  widest_skin_ = std::max(widest_skin_, skin_);
   const double skin = skin_;
   // Memory at a rebuild: the old lists' per-step arrays are given back before their history is
   // taken and the rest once it is; the grid and the history live only until the new lists hold

@@ -50,6 +50,7 @@ class NeighborList {
 
   std::uint64_t rebuilds() const { return rebuilds_; }
   double skin() const { return skin_; }  // m, of the current list
+  double widest_skin() const { return widest_skin_; }  // m, of all lists built so far
   const NeighborSettings& settings() const { return settings_; }
 
   // Restart support: what decides when the next rebuild and reordering happen, and their skin.
@@ -58,14 +59,16 @@ class NeighborList {
     std::vector<Vec2> wall_ref;
     std::uint64_t rebuilds = 0;
     double skin = 0.0;
+    double widest_skin = 0.0;
     std::uint64_t built_at = 0;
   };
-  State state() const { return {grain_ref_, wall_ref_, rebuilds_, skin_, built_at_}; }
+  State state() const { return {grain_ref_, wall_ref_, rebuilds_, skin_, widest_skin_, built_at_}; }
   void restore(State s) {
     grain_ref_ = std::move(s.grain_ref);
     wall_ref_ = std::move(s.wall_ref);
     rebuilds_ = s.rebuilds;
     skin_ = s.skin;
+    widest_skin_ = s.widest_skin;
     built_at_ = s.built_at;
   }
 
@@ -77,6 +80,7 @@ class NeighborList {
   std::vector<Vec2> wall_ref_;       // wall displacements at the last build
   std::uint64_t rebuilds_ = 0;
   double skin_;                      // m, of the current list
+  double widest_skin_ = 0.0;         // m
   std::uint64_t built_at_ = 0;       // the world's step count at the last build
 };
 

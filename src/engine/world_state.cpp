@@ -90,6 +90,7 @@ void WorldStateAccess::save(ByteWriter& out, const World& w) {
   for (const Vec2& v : ns.wall_ref) put(out, v);
   out.put(ns.rebuilds);
   out.put(ns.skin);
+  out.put(ns.widest_skin);
   out.put(ns.built_at);
   const EnergyLedger& l = w.ledger_;
   for (double d : {l.wall_work, l.dissipated_normal, l.dissipated_tangential, l.dissipated_slip, l.lost_at_opening})
@@ -138,6 +139,7 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   for (Vec2& v : ns.wall_ref) v = get_vec2(in);
   ns.rebuilds = in.get<std::uint64_t>();
   ns.skin = in.get<double>();
+  ns.widest_skin = in.get<double>();
   ns.built_at = in.get<std::uint64_t>();
   w.neighbors_.restore(std::move(ns));
   EnergyLedger& l = w.ledger_;

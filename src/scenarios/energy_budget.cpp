@@ -97,7 +97,8 @@ nlohmann::json solver_summary(const World& world) {
   return {{"sweeps_per_step", s.steps ? double(s.sweeps) / double(s.steps) : 0.0},
           {"max_sweeps_used", s.max_sweeps_used},
           {"unconverged_steps", s.unconverged_steps},
-          {"neighbor_rebuilds", world.neighbor_list().rebuilds()}};
+          {"neighbor_rebuilds", world.neighbor_list().rebuilds()},
+          {"neighbor_skin_widest_m", world.neighbor_list().widest_skin()}};
 }
 
 }  // namespace shearbox

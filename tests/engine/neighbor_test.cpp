@@ -92,6 +92,7 @@ TEST(AdaptiveSkin, FastGasListsLastAboutTheStepsAimedAtAndMissNoContact) {
   EXPECT_GT(adaptive_interval, 50.0);
   EXPECT_LT(adaptive_interval, 200.0);
   EXPECT_GT(a.widest, 2.0 * adaptive.skin);
+  EXPECT_EQ(adaptive_world.neighbor_list().widest_skin(), a.widest);
   EXPECT_LE(a.widest, adaptive.skin_max);
   EXPECT_GT(a.contacts, 1000u);
   EXPECT_EQ(a.missed, 0u);
@@ -135,6 +136,7 @@ TEST(AdaptiveSkin, CheckpointKeepsTheSkinAndStepsOnBitIdentically) {
   ByteReader in(out.data());
   load_world_state(in, b);
   EXPECT_EQ(b.neighbor_list().skin(), a.neighbor_list().skin());
+  EXPECT_EQ(b.neighbor_list().widest_skin(), a.neighbor_list().widest_skin());
   a.run(1500);
   b.run(1500);
   EXPECT_EQ(a.neighbor_list().rebuilds(), b.neighbor_list().rebuilds());
