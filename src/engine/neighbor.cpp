@@ -222,15 +222,30 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   if (went_stale && rebuilds_ > 0) adapt_skin(step - built_at_, r_min);
   built_at_ = step;
   widest_skin_ = std::max(widest_skin_, skin_);
+  // Memory at a rebuild: the search's grid and the old lists' history end with search(); the new
+  // per-step arrays are made after the colouring's work arrays are gone (the colouring moves only
+  // identities and history). So the rebuild's peak stays near the lists' own size.
+  const Searched found = search(grains, walls, pairs, wall_contacts, r_max);
+  colouring.split = balanced_split(n, pairs, found.pairs_touching, wall_contacts, found.walls_touching);
+  colour_contacts(n, pairs, wall_contacts, colouring, &found.pairs_touching, &found.tile);
+  for (ContactSet* set : {&pairs, &wall_contacts}) {
+    const std::size_t m = set->size();
+    set->for_each_step_array([m](auto& v) { v.assign(m, {}); });
+  }
+
+  grain_ref_ = grains.pos;
+  wall_ref_.resize(walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) wall_ref_[w] = walls[w].displacement;
+  ++rebuilds_;
+  return found.reordered;
+}
+
+NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, ContactSet& pairs,
+                                            ContactSet& wall_contacts, double r_max) const {
+  const std::size_t n = grains.size();
   const double skin = skin_;
-  // Memory at a rebuild: the old lists' per-step arrays are given back before their history is
-  // taken and the rest once it is; the grid and the history live only until the new lists hold
-  // it; the new per-step arrays are made after the colouring's work arrays are gone (the colouring
-  // moves only identities and history). So the rebuild's peak stays near the lists' own size.
-  std::vector<std::uint8_t> pairs_touching, walls_touching;
-  std::vector<std::uint32_t> tile(n);
-  bool reordered = false;
-  {
+  Searched found;
+  bool& reordered = found.reordered;
   Grid grid = build_grid(grains, 2.0 * r_max + skin);
 
   // Spatial reordering: grains sorted by cell, so that a cell's grains are neighbours in memory.
@@ -243,6 +258,8 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
     grid = build_grid(grains, grid.cell);
     reordered = true;
   }
+  // The old lists' per-step arrays are given back before their history is taken, the rest once
+  // it is: only the history lives beside the new lists while they are searched.
   const std::vector<std::uint32_t>* remap = reordered ? &new_index : nullptr;
   auto release = [](auto& v) {
     v.clear();
@@ -301,22 +318,11 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   };
   build_identities(wall_contacts, n, walls_of);
 
-  start_history(wall_contacts, wall_history, walls_touching);
-  start_history(pairs, pair_history, pairs_touching);
-  for (std::size_t i = 0; i < n; ++i) tile[i] = grid.tile_of_cell(grid.cell_of[i]);
-  }
-  colouring.split = balanced_split(n, pairs, pairs_touching, wall_contacts, walls_touching);
-  colour_contacts(n, pairs, wall_contacts, colouring, &pairs_touching, &tile);
-  for (ContactSet* set : {&pairs, &wall_contacts}) {
-    const std::size_t m = set->size();
-    set->for_each_step_array([m](auto& v) { v.assign(m, {}); });
-  }
-
-  grain_ref_ = grains.pos;
-  wall_ref_.resize(walls.size());
-  for (std::size_t w = 0; w < walls.size(); ++w) wall_ref_[w] = walls[w].displacement;
-  ++rebuilds_;
-  return reordered;
+  start_history(wall_contacts, wall_history, found.walls_touching);
+  start_history(pairs, pair_history, found.pairs_touching);
+  found.tile.resize(n);
+  for (std::size_t i = 0; i < n; ++i) found.tile[i] = grid.tile_of_cell(grid.cell_of[i]);
+  return found;
 }
 
 std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const std::vector<std::uint8_t>& pairs_touching,

@@ -74,6 +74,15 @@ class NeighborList {
 
  private:
   void adapt_skin(std::uint64_t steps_lasted, double smallest_radius);
+  // The new lists' identities and history (the reordering of the grains first, when it is due),
+  // which candidates touched at the last step, and each grain's tile.
+  struct Searched {
+    bool reordered = false;
+    std::vector<std::uint8_t> pairs_touching, walls_touching;
+    std::vector<std::uint32_t> tile;
+  };
+  Searched search(Grains& grains, const Walls& walls, ContactSet& pairs, ContactSet& wall_contacts,
+                  double r_max) const;
 
   NeighborSettings settings_;
   std::vector<Position> grain_ref_;  // grain positions at the last build
