@@ -131,17 +131,17 @@ void ShearBoxProbes::after_step(const World& world) {
   for (std::size_t w : {walls_.upper_left, walls_.upper_right, walls_.upper_lip, walls_.lid})
     if (w != SIZE_MAX) in.upper_box_x += walls[w].force.x;
   if (walls_.lid != SIZE_MAX) in.lid_y_force += walls[walls_.lid].force.y;
-  in.kinetic += world.kinetic_energy();
 
   const Grains& g = world.grains();
   const ContactSet& pairs = world.pairs();
   const double plane = spec_.shear_plane;
   const double dt = world.dt();
-  // The sums over the pairs and grains are taken in the engine's parts (its two regions and the
-  // pairs joining them), each on the thread whose core holds that part after the step, and added
-  // in part order: the same bits on one thread or two.
+  // The sums over the pairs and grains (the kinetic energy too) are taken in the engine's parts
+  // (its two regions and the pairs joining them), each on the thread whose core holds that part
+  // after the step, and added in part order: the same bits on one thread or two. (A scan of all
+  // the grains on one thread would pull the other core's lines across every step.)
   struct Part {
-    double sum_upper = 0.0, sum_lower = 0.0, plane = 0.0, plane_y = 0.0, flux = 0.0;
+    double sum_upper = 0.0, sum_lower = 0.0, plane = 0.0, plane_y = 0.0, flux = 0.0, kinetic = 0.0;
     std::int64_t crossed_up = 0, crossed_down = 0;
   };
   std::array<Part, 3> parts{};
@@ -167,6 +167,8 @@ void ShearBoxProbes::after_step(const World& world) {
     Part& p = parts[std::size_t(region)];
     const auto [begin, end] = world.region_grains(region);
     for (std::size_t i = begin; i < end; ++i) {
+      const Velocity& v = g.vel[i];
+      p.kinetic += 0.5 * (v.vx * v.vx + v.vy * v.vy) / g.inverse[i].mass + 0.5 * v.w * v.w / g.inverse[i].inertia;
       const bool now = g.pos[i].y > plane;
       std::uint8_t& was = upper_[g.id[i]];
       if (now == bool(was)) continue;
@@ -207,6 +209,7 @@ void ShearBoxProbes::after_step(const World& world) {
     in.plane += p.plane;
     in.plane_y += p.plane_y;
     in.flux += p.flux;
+    in.kinetic += p.kinetic;
     in.crossed_up += p.crossed_up;
     in.crossed_down += p.crossed_down;
   }
