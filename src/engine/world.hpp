@@ -118,10 +118,11 @@ class World {
   Vec2 wall_contact_force(std::size_t k) const;
 
   // How a step shares its work (Colouring), for passes over the state that want each thread to
-  // read the data its core already holds: the grains of region 0 or 1 (index ranges), the pairs
-  // of group 0 or 1 (within a region) or 2 (joining them), and whether steps run on two threads
-  // (then thread r works on region r, and thread 0 on the joining pairs).
+  // read the data its core already holds: the grains of region 0 or 1 (index ranges) and their
+  // wall contacts, the pairs of group 0 or 1 (within a region) or 2 (joining them), and whether
+  // steps run on two threads (then thread r works on region r, and thread 0 on the joining pairs).
   std::pair<std::size_t, std::size_t> region_grains(int region) const;
+  std::pair<std::size_t, std::size_t> region_walls(int region) const;
   std::pair<std::size_t, std::size_t> group_pairs(int group) const;
   bool threaded() const;
 
@@ -147,7 +148,6 @@ class World {
   void drift(int region);
   template <class PairRun, class WallVisit>
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
-  std::pair<std::size_t, std::size_t> region_walls(int region) const;
   // The AVX-512 kernels, unless the settings ask for the scalar loops (the same bits).
   bool vector_kernels() const { return settings_.integrator.vector_kernel && avx512_available(); }
 

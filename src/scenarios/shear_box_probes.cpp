@@ -142,6 +142,7 @@ void ShearBoxProbes::after_step(const World& world) {
   // the grains on one thread would pull the other core's lines across every step.)
   struct Part {
     double sum_upper = 0.0, sum_lower = 0.0, plane = 0.0, plane_y = 0.0, flux = 0.0, kinetic = 0.0;
+    double left = 0.0, right = 0.0, lips = 0.0;  // the upper bed's wall contacts, x
     std::int64_t crossed_up = 0, crossed_down = 0;
   };
   std::array<Part, 3> parts{};
@@ -177,23 +178,28 @@ void ShearBoxProbes::after_step(const World& world) {
       was = now;
     }
   };
-  // Before the grains' membership is updated below, as for the pairs.
+  // The upper bed's wall contacts, before the grains' membership is updated, as for the pairs.
   const ContactSet& wc = world.wall_contacts();
-  for (std::size_t k = 0; k < wc.size(); ++k) {
-    if (!wc.active[k] || !upper_[g.id[wc.first[k]]]) continue;
-    const double fx = world.wall_contact_force(k).x;
-    const std::size_t w = wc.second[k];
-    if (w == walls_.upper_left) in.left += fx;
-    else if (w == walls_.upper_right) in.right += fx;
-    else in.lips += fx;
-  }
+  auto walls_of = [&](int region) {
+    Part& p = parts[std::size_t(region)];
+    const auto [begin, end] = world.region_walls(region);
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!wc.active[k] || !upper_[g.id[wc.first[k]]]) continue;
+      const double fx = world.wall_contact_force(k).x;
+      const std::size_t w = wc.second[k];
+      if (w == walls_.upper_left) p.left += fx;
+      else if (w == walls_.upper_right) p.right += fx;
+      else p.lips += fx;
+    }
+  };
 #pragma omp parallel num_threads(2) if (world.threaded())
   {
     const int t = omp_get_thread_num();
     if (omp_get_num_threads() == 1) {
-      pairs_of(0), pairs_of(1), pairs_of(2);
+      pairs_of(0), walls_of(0), pairs_of(1), walls_of(1), pairs_of(2);
     } else if (t < 2) {
       pairs_of(t);
+      walls_of(t);
       if (t == 0) pairs_of(2);
     }
 #pragma omp barrier
@@ -210,6 +216,9 @@ void ShearBoxProbes::after_step(const World& world) {
     in.plane_y += p.plane_y;
     in.flux += p.flux;
     in.kinetic += p.kinetic;
+    in.left += p.left;
+    in.right += p.right;
+    in.lips += p.lips;
     in.crossed_up += p.crossed_up;
     in.crossed_down += p.crossed_down;
   }
