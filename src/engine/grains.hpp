@@ -42,6 +42,11 @@ struct Grains {
   std::size_t size() const { return pos.size(); }
   double mass(std::size_t i) const { return 1.0 / inverse[i].mass; }
   double inertia(std::size_t i) const { return 1.0 / inverse[i].inertia; }
+  // Translation and spin, J/m.
+  double kinetic_energy(std::size_t i) const {
+    const Velocity& v = vel[i];
+    return 0.5 * (v.vx * v.vx + v.vy * v.vy) / inverse[i].mass + 0.5 * v.w * v.w / inverse[i].inertia;
+  }
 
   void add(Position p, Velocity v, double r, double density, std::uint32_t mat, std::int32_t label = 0) {
     const double m = disk_mass(density, r);

@@ -245,7 +245,6 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   const std::size_t n = grains.size();
   const double skin = skin_;
   Searched found;
-  bool& reordered = found.reordered;
   Grid grid = build_grid(grains, 2.0 * r_max + skin);
 
   // Spatial reordering: grains sorted by cell, so that a cell's grains are neighbours in memory.
@@ -256,11 +255,11 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
     new_index.resize(n);
     for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
     grid = build_grid(grains, grid.cell);
-    reordered = true;
+    found.reordered = true;
   }
   // The old lists' per-step arrays are given back before their history is taken, the rest once
   // it is: only the history lives beside the new lists while they are searched.
-  const std::vector<std::uint32_t>* remap = reordered ? &new_index : nullptr;
+  const std::vector<std::uint32_t>* remap = found.reordered ? &new_index : nullptr;
   auto release = [](auto& v) {
     v.clear();
     v.shrink_to_fit();

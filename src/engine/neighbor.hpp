@@ -19,8 +19,9 @@ namespace shearbox {
 // is not rebuilt every few steps (docs/performance.md).
 // skin_max = skin keeps the skin fixed.
 struct NeighborSettings {
-  double skin = 1e-4;         // m, the least extra distance kept in the candidate list
-  double skin_max = 5e-4;     // m, the most
+  static constexpr double kWidestRatio = 5.0;  // skin_max / skin unless given
+  double skin = 1e-4;                   // m, the least extra distance kept in the candidate list
+  double skin_max = kWidestRatio * skin;  // m, the most
   int rebuild_interval = 50;  // steps between rebuilds the skin aims at
   int sort_every = 25;        // rebuilds between spatial reorderings of the grains (0: never)
 };

@@ -10,7 +10,6 @@
 #include <cstdint>
 
 #include "engine/avx512.hpp"
-
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
 #include "engine/energy.hpp"
@@ -90,6 +89,5 @@ void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, 
 void explicit_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin,
                                  FinishSums& sums);
 void explicit_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
-
 
 }  // namespace shearbox

@@ -499,10 +499,7 @@ double World::kinetic_energy() const {
     double e = 0.0;
     Sum& operator+=(const Sum& o) { e += o.e; return *this; }
   };
-  return blocked_reduce<Sum>(grains_.size(), [&](Sum& s, std::size_t i) {
-    const Velocity& v = grains_.vel[i];
-    s.e += 0.5 * (v.vx * v.vx + v.vy * v.vy) / grains_.inverse[i].mass + 0.5 * v.w * v.w / grains_.inverse[i].inertia;
-  }).e;
+  return blocked_reduce<Sum>(grains_.size(), [&](Sum& s, std::size_t i) { s.e += grains_.kinetic_energy(i); }).e;
 }
 
 double World::elastic_energy() const {

@@ -168,8 +168,7 @@ void ShearBoxProbes::after_step(const World& world) {
     Part& p = parts[std::size_t(region)];
     const auto [begin, end] = world.region_grains(region);
     for (std::size_t i = begin; i < end; ++i) {
-      const Velocity& v = g.vel[i];
-      p.kinetic += 0.5 * (v.vx * v.vx + v.vy * v.vy) / g.inverse[i].mass + 0.5 * v.w * v.w / g.inverse[i].inertia;
+      p.kinetic += g.kinetic_energy(i);
       const bool now = g.pos[i].y > plane;
       std::uint8_t& was = upper_[g.id[i]];
       if (now == bool(was)) continue;

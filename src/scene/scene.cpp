@@ -109,8 +109,8 @@ void read_simulation(ConfigTable& root, Scene& scene) {
   if (auto nb = root.table("neighbor")) {
     NeighborSettings& n = scene.settings.neighbor;
     n.skin = nb->number("skin", n.skin, Range::positive());
-    // The widest skin is five times the least unless given (the ratio of the defaults).
-    n.skin_max = nb->number("skin_max", 5.0 * n.skin, Range{n.skin, std::numeric_limits<double>::infinity(), false});
+    n.skin_max = nb->number("skin_max", NeighborSettings::kWidestRatio * n.skin,
+                            Range{n.skin, std::numeric_limits<double>::infinity(), false});
     n.rebuild_interval = int(nb->integer("rebuild_interval", n.rebuild_interval, Range::between(1, 1e9)));
     n.sort_every = int(nb->integer("sort_every", n.sort_every, Range::between(0, 1e9)));
     nb->finish();
