@@ -57,8 +57,18 @@ inline void explicit_pair(const PairView& p, std::size_t k) {
   const Relative u = relative(g.frame, p.vel_start[i], p.vel_start[j]);
   p.start_approach[k] = u.approach, p.start_slide[k] = u.slide;
   explicit_dashpots(g.spring_n, g.spring_t, p.laws[p.law[k]], u, {p.dash_n[k], p.dash_t[k], p.sliding[k]});
-  apply_impulse(g.frame, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
-                g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
+  const double fn = g.spring_n + p.dash_n[k], ft = g.spring_t + p.dash_t[k];
+  if (!p.log) {
+    apply_impulse(g.frame, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
+                  fn, ft);
+    return;
+  }
+  Velocity a{-0.0, -0.0, -0.0}, b{-0.0, -0.0, -0.0};  // see ImpulseLog
+  apply_impulse(g.frame, Body{&a, g.qi.mass, g.qi.inertia}, Body{&b, g.qj.mass, g.qj.inertia}, p.dt, fn, ft);
+  const ImpulseLog& log = *p.log;
+  const std::size_t e = k - log.origin;
+  log.ix[e] = a.vx, log.iy[e] = a.vy, log.iw[e] = a.w;
+  log.jx[e] = b.vx, log.jy[e] = b.vy, log.jw[e] = b.w;
 }
 
 // finish_pairs_scalar() for pair k, into `lane` of the sums.

@@ -17,6 +17,16 @@
 
 namespace shearbox {
 
+// The velocity changes the explicit pass would add to each pair's two grains, kept pair by pair
+// (pair k is entry k - origin) so that each thread may add those of its own grains later, in the
+// pairs' order: the same additions in the same order as adding them at once, hence the same bits.
+// Each change is computed from -0.0, the value z for which z + x is exactly x for every x, and the
+// change subtracted from j is kept negated (v - a is v + (-a), exactly).
+struct ImpulseLog {
+  double *ix, *iy, *iw, *jx, *jy, *jw;  // m/s, m/s, rad/s for grain i, then for grain j
+  std::size_t origin;
+};
+
 // Raw views of the arrays the kernels read and write.
 struct PairView {
   const std::uint32_t* i;
@@ -41,6 +51,9 @@ struct PairView {
   const ContactLaw* laws;
   double dt;
   bool warm_start;          // keep the last step's dashpot forces as the first guess
+  // Set: the explicit passes write each touching pair's velocity changes here instead of adding
+  // them to vel (the grains' velocities are then not written).
+  const ImpulseLog* log = nullptr;
 
   static PairView of(ContactSet& pairs, Grains& grains, const ContactLawTable& laws, double dt, bool warm_start,
                      const Velocity* vel_start = nullptr);
@@ -55,6 +68,7 @@ void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 // The explicit scheme's one pass over [begin, end): geometry, springs and the dashpots at the
 // step's starting velocities (vel_start), capped as the contact law says, applied as one impulse.
 // Keeps the starting relative velocities (start_approach, start_slide) for the finishing pass.
+// With p.log set, the impulses go to the log instead of the grains.
 void explicit_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 

@@ -247,7 +247,7 @@ namespace {
 
 // explicit_pair() of pair_kernels.cpp for the eight pairs from k, given their laws, stretches and
 // starting velocities (both sides).
-SHEARBOX_AVX512 inline void explicit8(const PairView& p, std::size_t k, const Laws8& law, __m512d xi,
+SHEARBOX_AVX512 __attribute__((always_inline)) inline void explicit8(const PairView& p, std::size_t k, const Laws8& law, __m512d xi,
                                       const Velocities8& start_i, const Velocities8& start_j) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
   const Geometry8 g = pair_geometry(p, k, law, xi);
@@ -269,11 +269,21 @@ SHEARBOX_AVX512 inline void explicit8(const PairView& p, std::size_t k, const La
   _mm512_mask_storeu_pd(p.dash_n + k, m, dash_n);
   _mm512_mask_storeu_pd(p.dash_t + k, m, dash_t);
   store_bytes(p.sliding + k, mask_bytes(slides & m));  // the lanes apart are 0 already
-  Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, _mm512_add_pd(g.spring_n, dash_n),
-              _mm512_add_pd(g.spring_t, dash_t));
-  store_velocities(p.vel, p.i + k, m, a);
-  store_velocities(p.vel, p.j + k, m, b);
+  const __m512d fn_total = _mm512_add_pd(g.spring_n, dash_n), ft_total = _mm512_add_pd(g.spring_t, dash_t);
+  if (!p.log) {
+    Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
+    add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, fn_total, ft_total);
+    store_velocities(p.vel, p.i + k, m, a);
+    store_velocities(p.vel, p.j + k, m, b);
+    return;
+  }
+  const __m512d z = _mm512_set1_pd(-0.0);  // see ImpulseLog
+  Velocities8 a{z, z, z}, b{z, z, z};
+  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, fn_total, ft_total);
+  const ImpulseLog& log = *p.log;
+  const std::size_t e = k - log.origin;  // all eight lanes: those apart are never read
+  _mm512_storeu_pd(log.ix + e, a.x), _mm512_storeu_pd(log.iy + e, a.y), _mm512_storeu_pd(log.iw + e, a.w);
+  _mm512_storeu_pd(log.jx + e, b.x), _mm512_storeu_pd(log.jy + e, b.y), _mm512_storeu_pd(log.jw + e, b.w);
 }
 
 // The lane sums of finish8(), as vectors.

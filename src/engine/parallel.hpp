@@ -1,7 +1,10 @@
 #pragma once
 // Deterministic parallel loops. Sums are taken over fixed blocks of indices and the block sums
 // added in block order, so a total never depends on the number of threads.
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <thread>
 #include <vector>
 
 namespace shearbox {
@@ -45,5 +48,69 @@ Acc blocked_reduce(std::size_t n, Body&& body) {
   for (const Acc& p : partial) total += p;
   return total;
 }
+
+// Spins until ready() holds. The waits of a step's passes are microseconds, and a barrier of
+// OpenMP costs a system call (a futex wake), which on this project's virtual machines costs more
+// than a microsecond (docs/performance.md); so the threads of a step wait by spinning, and yield
+// their core once a wait grows long (the machine may run more threads than it has cores).
+template <class Ready>
+void spin_until(Ready&& ready) {
+  for (int spins = 0; !ready(); ++spins) {
+    if (spins < 4096) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+}
+
+// A one-way signal from one thread of a team to another within a pass: the sender posts a number
+// (the pass's, never 0), the receiver waits until it sees that number. Only the receiver waits,
+// and only if it gets there first. A copy starts unposted: a signal belongs to the pass under way.
+class PassSignal {
+ public:
+  PassSignal() = default;
+  PassSignal(const PassSignal&) {}
+  PassSignal& operator=(const PassSignal&) {
+    value_.store(0, std::memory_order_relaxed);
+    return *this;
+  }
+  void post(std::uint64_t pass) { value_.store(pass, std::memory_order_release); }
+  void wait(std::uint64_t pass) const {
+    spin_until([&] { return value_.load(std::memory_order_acquire) == pass; });
+  }
+
+ private:
+  std::atomic<std::uint64_t> value_{0};
+};
+
+// A barrier of the two threads of a step (thread numbers 0 and 1), waiting as spin_until() does.
+// Each thread counts the barriers it has reached, in a cache line of its own, and waits until the
+// other's count has caught up: what either wrote before the barrier is visible to both after it.
+// A copy starts from no barrier reached.
+class PairBarrier {
+ public:
+  PairBarrier() = default;
+  PairBarrier(const PairBarrier&) {}
+  PairBarrier& operator=(const PairBarrier&) {
+    for (Count& c : reached_) c.n.store(0, std::memory_order_relaxed);
+    return *this;
+  }
+  void wait(int thread) {
+    Count& mine = reached_[thread & 1];
+    const Count& other = reached_[(thread & 1) ^ 1];
+    const std::uint64_t n = mine.n.load(std::memory_order_relaxed) + 1;
+    mine.n.store(n, std::memory_order_release);
+    spin_until([&] { return other.n.load(std::memory_order_acquire) >= n; });
+  }
+
+ private:
+  struct alignas(64) Count {
+    std::atomic<std::uint64_t> n{0};
+  };
+  Count reached_[2];
+};
 
 }  // namespace shearbox

@@ -84,21 +84,26 @@ std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
-  auto colours = [&](std::size_t group) {
-    for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c) {
-      largest = std::max(largest, pair_run(colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1], group));
-      for (std::uint32_t m = colouring_.wall_offsets[c]; m < colouring_.wall_offsets[c + 1]; ++m)
-        largest = std::max(largest, wall_visit(colouring_.wall_order[m]));
-    }
-  };
   if (!team) {
-    for (std::size_t g = 0; g < Colouring::kGroups; ++g) colours(g);
+    for (std::size_t g = 0; g < Colouring::kGroups; ++g) largest = std::max(largest, in_group_order(pair_run, wall_visit, g));
     return largest;
   }
   const int t = omp_get_thread_num();
-  if (t < 2) colours(std::size_t(t));
-#pragma omp barrier
-  if (t == 0) colours(2);
+  if (t < 2) largest = in_group_order(pair_run, wall_visit, std::size_t(t));
+  team_barrier_.wait(t);
+  if (t == 0) largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));
+  return largest;
+}
+
+// One group of in_colour_order().
+template <class PairRun, class WallVisit>
+double World::in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::size_t group) {
+  double largest = 0.0;
+  for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c) {
+    largest = std::max(largest, pair_run(colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1], group));
+    for (std::uint32_t m = colouring_.wall_offsets[c]; m < colouring_.wall_offsets[c + 1]; ++m)
+      largest = std::max(largest, wall_visit(colouring_.wall_order[m]));
+  }
   return largest;
 }
 
@@ -132,6 +137,7 @@ void World::step(bool complete) {
   }
   if (threaded()) {
     step_largest_.assign(4, 0.0);
+    ++team_step_;
 #pragma omp parallel num_threads(2)
     step_passes(omp_get_num_threads() > 1);
   } else {
@@ -183,9 +189,7 @@ void World::complete_step() {
 void World::step_passes(bool team) {
   const int t = team ? omp_get_thread_num() : 0;
   auto barrier = [&] {
-    if (team) {
-#pragma omp barrier
-    }
+    if (team) team_barrier_.wait(t);
   };
   // f(r) for both regions: region t on thread t in a team, one after the other alone.
   auto each_region = [&](auto&& f) {
@@ -195,19 +199,26 @@ void World::step_passes(bool team) {
       f(t);
     }
   };
+  // The explicit scheme's joining pairs need only the step's start: in a team, thread 0 logs their
+  // impulses while thread 1 works on its region, and each thread adds those of its own grains, with
+  // no barrier (apply_forces_explicit). When the pairs' finish is due this step, it needs every
+  // grain's end velocity: the joining pairs then go between barriers, as in the implicit scheme.
+  const bool implicit = settings_.integrator.scheme == Scheme::implicit_dashpots;
+  const bool log_joining = team && !implicit && !finish_pairs_now_;
   // A region's springs need only its own gravity and wall contacts: no barrier before them (the
   // joining pairs wait for both regions inside apply_springs).
   each_region([&](int r) {
     start_step(r);
+    if (log_joining && r == 1) region1_started_.post(team_step_);
     wall_geometry(r);
   });
-  if (settings_.integrator.scheme == Scheme::implicit_dashpots) {
+  if (implicit) {
     apply_springs(team);
     barrier();
     solve_dashpots_implicit(team);
   } else {
-    apply_forces_explicit(team);
-    barrier();
+    apply_forces_explicit(team, log_joining);
+    if (!log_joining) barrier();
   }
   // Finishing reads velocities and the region's own positions; drift writes positions: each
   // thread drifts its region as soon as it has finished it.
@@ -367,7 +378,7 @@ void World::solve_dashpots_implicit(bool team) {
       double* slot = step_largest_.data() + std::size_t(n & 1) * 2;
       const double mine = in_colour_order(pair_run, wall_visit, true);
       if (t < 2) slot[t] = mine;
-#pragma omp barrier
+      team_barrier_.wait(int(t));
       const double res = std::max(slot[0], slot[1]);
       sweep = n + 1;
       residual = res;
@@ -386,26 +397,34 @@ void World::solve_dashpots_implicit(bool team) {
 // v_n (the velocities of the step's start), applied as one impulse. When the last step left its
 // pairs' finish pending, each pair is finished first in the same visit (its end velocities are
 // this step's v_n), into that step's sums, group by group.
-void World::apply_forces_explicit(bool team) {
+// With log_joining (a team, step_passes()), the pairs joining the regions are visited first, by
+// thread 0 once region 1 has started its step, into joining_log_; then each thread visits its
+// region and adds the logged impulses of its own grains, in the joining pairs' order. Each grain
+// gets the same additions in the same order as when thread 0 visits the joining pairs after both
+// regions: the same bits, without the barrier.
+void World::apply_forces_explicit(bool team, bool log_joining) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, false, vel_old_.data());
   const bool vector = vector_kernels();
   const bool fused = pairs_pending_;
-  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
+  auto pair_run_with = [&](const PairView& v, std::size_t begin, std::size_t end, std::size_t group) {
     if (fused) {
       FinishSums& sums = fused_sums_[group];
       if (vector) {
-        explicit_pairs_fused_avx512(view, begin, end, sums);
+        explicit_pairs_fused_avx512(v, begin, end, sums);
       } else {
-        explicit_pairs_fused_scalar(view, begin, end, begin, sums);
+        explicit_pairs_fused_scalar(v, begin, end, begin, sums);
       }
     } else if (vector) {
-      explicit_pairs_avx512(view, begin, end);
+      explicit_pairs_avx512(v, begin, end);
     } else {
-      explicit_pairs_scalar(view, begin, end);
+      explicit_pairs_scalar(v, begin, end);
     }
     return 0.0;
+  };
+  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
+    return pair_run_with(view, begin, end, group);
   };
   ContactSet& w = wall_contacts_;
   auto wall_visit = [&](std::uint32_t k) {
@@ -419,7 +438,44 @@ void World::apply_forces_explicit(bool team) {
                   w.spring_t[k] + w.dash_t[k]);
     return 0.0;
   };
-  in_colour_order(pair_run, wall_visit, team);
+  if (!log_joining) {
+    in_colour_order(pair_run, wall_visit, team);
+    return;
+  }
+  const int t = omp_get_thread_num();
+  if (t == 0) {
+    const auto [begin, end] = group_pairs(2);
+    for (std::vector<double>& part : joining_log_) part.resize(end - begin);
+    const ImpulseLog log{joining_log_[0].data(), joining_log_[1].data(), joining_log_[2].data(),
+                         joining_log_[3].data(), joining_log_[4].data(), joining_log_[5].data(), begin};
+    PairView logged = view;
+    logged.log = &log;
+    region1_started_.wait(team_step_);  // its starting velocities are written
+    // The joining group has pairs only: a wall contact is its grain's, in the grain's region.
+    in_group_order([&](std::size_t b, std::size_t e, std::size_t group) { return pair_run_with(logged, b, e, group); },
+                   wall_visit, 2);
+    joining_logged_.post(team_step_);
+  }
+  if (t < 2) in_group_order(pair_run, wall_visit, std::size_t(t));
+  if (t == 1) joining_logged_.wait(team_step_);
+  if (t < 2) add_logged_impulses(t);
+}
+
+// A region's share of the joining pairs' logged impulses: a joining pair's first grain is in
+// region 0 and its second in region 1 (the regions split the grains by index, first < second).
+void World::add_logged_impulses(int region) {
+  const auto [begin, end] = group_pairs(2);
+  const std::size_t side = region == 0 ? 0 : 3;
+  const double *dx = joining_log_[side].data(), *dy = joining_log_[side + 1].data(), *dw = joining_log_[side + 2].data();
+  const std::vector<std::uint32_t>& grain = region == 0 ? pairs_.first : pairs_.second;
+  for (std::size_t k = begin; k < end; ++k) {
+    if (!pairs_.active[k]) continue;
+    Velocity& v = grains_.vel[grain[k]];
+    const std::size_t e = k - begin;
+    v.vx += dx[e];
+    v.vy += dy[e];
+    v.w += dw[e];
+  }
 }
 
 // Per contact: the recorded forces, the new tangential stretch and the step's energy terms,

@@ -22,6 +22,7 @@
 #include "engine/grains.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/pair_kernels.hpp"
+#include "engine/parallel.hpp"
 #include "engine/walls.hpp"
 
 namespace shearbox {
@@ -140,7 +141,8 @@ class World {
   double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);
   void apply_springs(bool team);
   void solve_dashpots_implicit(bool team);
-  void apply_forces_explicit(bool team);
+  void apply_forces_explicit(bool team, bool log_joining);
+  void add_logged_impulses(int region);
   void finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, const Velocity& i_old,
                       const Velocity& j_new, const Velocity& j_old, EnergyLedger& e);
   EnergyLedger finish_pairs(int group);
@@ -148,6 +150,8 @@ class World {
   void drift(int region);
   template <class PairRun, class WallVisit>
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
+  template <class PairRun, class WallVisit>
+  double in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::size_t group);
   // The AVX-512 kernels, unless the settings ask for the scalar loops (the same bits).
   bool vector_kernels() const { return settings_.integrator.vector_kernel && avx512_available(); }
 
@@ -176,6 +180,13 @@ class World {
   };
   std::array<std::vector<WallLoad>, 2> wall_loads_;
   std::vector<double> step_largest_;       // the sweeps' largest changes per thread, by sweep parity
+  // The explicit scheme's joining pairs on two threads (apply_forces_explicit): their impulses,
+  // logged by thread 0 (ImpulseLog: i's changes, then j's), and the signals of a threaded step
+  // (team_step_ numbers them): region 1's step has started, the log is written.
+  std::array<std::vector<double>, 6> joining_log_;
+  PassSignal region1_started_, joining_logged_;
+  PairBarrier team_barrier_;  // the barriers of a threaded step
+  std::uint64_t team_step_ = 0;
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   EnergyLedger ledger_;
   SolverStats stats_;
