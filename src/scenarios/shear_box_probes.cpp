@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/parallel.hpp"
 #include "measure/free_surface.hpp"
 #include "measure/love_weber.hpp"
 #include "measure/porosity.hpp"
@@ -191,6 +192,7 @@ void ShearBoxProbes::after_step(const World& world) {
       else p.lips += fx;
     }
   };
+  PairBarrier barrier;  // spins, as the step's own barriers do (engine/parallel.hpp)
 #pragma omp parallel num_threads(2) if (world.threaded())
   {
     const int t = omp_get_thread_num();
@@ -200,8 +202,8 @@ void ShearBoxProbes::after_step(const World& world) {
       pairs_of(t);
       walls_of(t);
       if (t == 0) pairs_of(2);
+      barrier.wait(t);
     }
-#pragma omp barrier
     if (omp_get_num_threads() == 1) {
       grains_of(0), grains_of(1);
     } else if (t < 2) {
