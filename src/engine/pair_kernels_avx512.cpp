@@ -43,7 +43,6 @@ SHEARBOX_AVX512 inline __m512d gather(__mmask8 m, __m256i index, const double* b
 SHEARBOX_AVX512 inline __m256i load_u32(const std::uint32_t* p) {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
 }
-SHEARBOX_AVX512 inline __m256i times3(__m256i g) { return _mm256_add_epi32(g, _mm256_add_epi32(g, g)); }
 // Flags are stored one byte (0 or 1) a contact; eight of them are one 64-bit word, which BMI2's
 // bit deposit and extract turn into a mask and back.
 constexpr std::uint64_t kLowBits = 0x0101010101010101ull;
@@ -82,9 +81,19 @@ SHEARBOX_AVX512 inline Pairs8 load_pairs(const double* base, const std::uint32_t
 struct Velocities8 {
   __m512d x, y, w;
 };
+// Eight doubles at base + g[k] * stride, by scalar loads: the spins are read this way rather than
+// by a gather, which cost a fifth of the explicit pass (perf, docs/performance.md item 27).
+SHEARBOX_AVX512 inline __m512d load_scattered(const double* base, const std::uint32_t* g, std::size_t stride) {
+  auto two = [&](int k) {
+    return _mm_loadh_pd(_mm_load_sd(base + std::size_t(g[k]) * stride), base + std::size_t(g[k + 1]) * stride);
+  };
+  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(0)), two(2), 1);
+  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(4)), two(6), 1);
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(lo), hi, 1);
+}
 SHEARBOX_AVX512 inline Velocities8 load_velocities(const Velocity* vel, const std::uint32_t* g) {
   const Pairs8 xy = load_pairs<3>(&vel->vx, g);
-  return {xy.x, xy.y, _mm512_i32gather_pd(times3(load_u32(g)), &vel->w, 8)};
+  return {xy.x, xy.y, load_scattered(&vel->w, g, 3)};
 }
 SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t* g, __mmask8 m, const Velocities8& v) {
   const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
