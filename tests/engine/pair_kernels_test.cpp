@@ -1,0 +1,126 @@
+// The explicit pass with its impulses logged (ImpulseLog, engine/pair_kernels.hpp): adding each
+// logged change to its grain afterwards, in the pairs' order, gives the bits of adding the impulses
+// at once, for the scalar loop and the AVX-512 kernel, with the finish folded in or not. The bed
+// has pairs touching and apart, and velocity components of -0.0 and +0.0 under impulses that are
+// exactly zero along them, where the sign of a zero sum depends on how it was added.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "engine/contact_law.hpp"
+#include "engine/contacts.hpp"
+#include "engine/grains.hpp"
+#include "engine/pair_kernels.hpp"
+
+namespace shearbox::test {
+namespace {
+
+constexpr double kRadius = 0.5e-3, kDensity = 1607.0, kDt = 2.5e-5;
+
+// 19 pairs (two vectors of eight and a tail of three), grain 2p with grain 2p + 1: no grain twice.
+// Pairs along x press straight on, so that the impulse along y is exactly zero; every fourth pair
+// is apart; the others meet at an angle.
+struct Bed {
+  Grains grains;
+  ContactSet pairs;
+};
+Bed make_bed() {
+  Bed b;
+  constexpr std::size_t kPairs = 19;
+  for (std::size_t p = 0; p < kPairs; ++p) {
+    const double x = 0.01 * double(p), gap = p % 4 == 3 ? 2.2 * kRadius : 1.9 * kRadius;
+    const bool straight = p % 2 == 0;
+    const double dy = straight ? 0.0 : 0.3 * kRadius;
+    const double zero = p % 3 == 0 ? -0.0 : 0.0;
+    b.grains.add({x, 0.0}, {1e-3 * double(p), zero, 0.0}, kRadius, kDensity, 0);
+    b.grains.add({x + gap, dy}, {-2e-3, straight ? -zero : 0.01, straight ? 0.0 : 3.0}, kRadius, kDensity, 0);
+  }
+  b.pairs.reset(kPairs);
+  for (std::size_t p = 0; p < kPairs; ++p) {
+    b.pairs.first[p] = std::uint32_t(2 * p);
+    b.pairs.second[p] = std::uint32_t(2 * p + 1);
+  }
+  return b;
+}
+
+ContactLawTable laws() {
+  ContactLawTable t(1);
+  t.set(0, 0, {20000, 5000, 7.10, 3.55, 1.0});
+  return t;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+enum class Pass { plain, fused };
+
+// One explicit pass over every pair of `b`, the impulses added at once or logged and added after.
+void explicit_pass(Bed& b, const ContactLawTable& t, Pass pass, bool vector, bool logged) {
+  const std::vector<Velocity> start = b.grains.vel;
+  PairView view = PairView::of(b.pairs, b.grains, t, kDt, false, start.data());
+  const std::size_t n = b.pairs.size();
+  std::vector<std::vector<double>> log(6, std::vector<double>(n));
+  const ImpulseLog record{log[0].data(), log[1].data(), log[2].data(), log[3].data(), log[4].data(), log[5].data(), 0};
+  if (logged) view.log = &record;
+  FinishSums sums;
+  if (pass == Pass::fused) {
+    vector ? explicit_pairs_fused_avx512(view, 0, n, sums) : explicit_pairs_fused_scalar(view, 0, n, 0, sums);
+  } else {
+    vector ? explicit_pairs_avx512(view, 0, n) : explicit_pairs_scalar(view, 0, n);
+  }
+  if (!logged) return;
+  ASSERT_TRUE(same_bytes(b.grains.vel, start)) << "a logged pass wrote the grains' velocities";
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!b.pairs.active[k]) continue;
+    Velocity& vi = b.grains.vel[b.pairs.first[k]];
+    Velocity& vj = b.grains.vel[b.pairs.second[k]];
+    vi.vx += log[0][k], vi.vy += log[1][k], vi.w += log[2][k];
+    vj.vx += log[3][k], vj.vy += log[4][k], vj.w += log[5][k];
+  }
+}
+
+void expect_same_bed(const Bed& a, const Bed& b) {
+  EXPECT_TRUE(same_bytes(a.grains.vel, b.grains.vel));
+  ContactSet& pa = const_cast<ContactSet&>(a.pairs);
+  ContactSet& pb = const_cast<ContactSet&>(b.pairs);
+  std::vector<const void*> arrays_b;
+  pb.for_each_array([&](const auto& v) { arrays_b.push_back(&v); });
+  std::size_t m = 0;
+  pa.for_each_array([&](const auto& v) {
+    using V = std::decay_t<decltype(v)>;
+    EXPECT_TRUE(same_bytes(v, *static_cast<const V*>(arrays_b[m++])));
+  });
+}
+
+void check(bool vector) {
+  const ContactLawTable t = laws();
+  for (Pass pass : {Pass::plain, Pass::fused}) {
+    Bed at_once = make_bed(), logged = make_bed();
+    if (pass == Pass::fused) {  // the fused pass finishes what a plain pass left
+      explicit_pass(at_once, t, Pass::plain, vector, false);
+      explicit_pass(logged, t, Pass::plain, vector, false);
+    }
+    explicit_pass(at_once, t, pass, vector, false);
+    explicit_pass(logged, t, pass, vector, true);
+    expect_same_bed(at_once, logged);
+    std::size_t touching = 0, zeros = 0;
+    for (std::size_t k = 0; k < at_once.pairs.size(); ++k) touching += at_once.pairs.active[k];
+    for (const Velocity& v : at_once.grains.vel) zeros += v.vy == 0.0;
+    EXPECT_GT(touching, 8u);
+    EXPECT_LT(touching, at_once.pairs.size());
+    EXPECT_GT(zeros, 4u);  // the straight pairs' y components stayed zero
+  }
+}
+
+TEST(ImpulseLog, LoggedImpulsesAddedAfterGiveTheBitsOfTheScalarPass) { check(false); }
+
+TEST(ImpulseLog, LoggedImpulsesAddedAfterGiveTheBitsOfTheVectorPass) {
+  if (!avx512_available()) GTEST_SKIP() << "no AVX-512 on this processor";
+  check(true);
+}
+
+}  // namespace
+}  // namespace shearbox::test
