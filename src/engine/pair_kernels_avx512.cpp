@@ -82,7 +82,7 @@ struct Velocities8 {
   __m512d x, y, w;
 };
 // Eight doubles at base + g[k] * stride, by scalar loads: the spins are read this way rather than
-// by a gather, which cost a fifth of the explicit pass (perf, docs/performance.md item 27).
+// by a gather, which cost a fifth of the explicit pass (perf, docs/performance.md item 29).
 SHEARBOX_AVX512 inline __m512d load_scattered(const double* base, const std::uint32_t* g, std::size_t stride) {
   auto two = [&](int k) {
     return _mm_loadh_pd(_mm_load_sd(base + std::size_t(g[k]) * stride), base + std::size_t(g[k + 1]) * stride);
@@ -255,9 +255,12 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
 namespace {
 
 // explicit_pair() of pair_kernels.cpp for the eight pairs from k, given their laws, stretches and
-// starting velocities (both sides).
-SHEARBOX_AVX512 __attribute__((always_inline)) inline void explicit8(const PairView& p, std::size_t k, const Laws8& law, __m512d xi,
-                                      const Velocities8& start_i, const Velocities8& start_j) {
+// starting velocities (both sides). Forced inline: with its two ways out (grains or log) the
+// compiler stops inlining it, and the fused pass is slower for it.
+SHEARBOX_AVX512 __attribute__((always_inline)) inline void explicit8(const PairView& p, std::size_t k,
+                                                                     const Laws8& law, __m512d xi,
+                                                                     const Velocities8& start_i,
+                                                                     const Velocities8& start_j) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
   const Geometry8 g = pair_geometry(p, k, law, xi);
   const __mmask8 m = g.m;
