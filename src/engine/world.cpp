@@ -85,7 +85,8 @@ template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
   if (!team) {
-    for (std::size_t g = 0; g < Colouring::kGroups; ++g) largest = std::max(largest, in_group_order(pair_run, wall_visit, g));
+    for (std::size_t g = 0; g < Colouring::kGroups; ++g)
+      largest = std::max(largest, in_group_order(pair_run, wall_visit, g));
     return largest;
   }
   const int t = omp_get_thread_num();
