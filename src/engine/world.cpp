@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include "engine/contact_solve.hpp"
 #include "engine/geometry.hpp"
@@ -111,20 +112,37 @@ double World::in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::si
 // One step (see world.hpp). With two threads or more and a bed large enough to pay for it, the
 // whole step is one parallel region in which threads 0 and 1 own the two regions of grains, their
 // pairs and their wall contacts through every pass, so that a region's data stay in its core's
-// cache; the pairs joining the regions fall to thread 0 between barriers. Every sum is taken
-// region by region and added in a fixed order: the result does not depend on the number of
-// threads.
+// cache; the pairs joining the regions fall to thread 0 between barriers (run() keeps one region
+// over many steps). Every sum is taken region by region and added in a fixed order: the result
+// does not depend on the number of threads.
 void World::step(bool complete) {
-  const double move2 = std::max(region_drift_[0].move2, region_drift_[1].move2);
-  if (force_rebuild_ || neighbors_.outlived(step_count_) ||
-      (moves_measured_ ? neighbors_.stale_after(grains_.size(), move2, walls_) : neighbors_.stale(grains_, walls_))) {
-    complete_step();  // the pending finish needs the list it was computed on
-    neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
-    // A pair's law depends only on its grains' materials: found once a list, not every step.
-    for (std::size_t k = 0; k < pairs_.size(); ++k)
-      pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));
-    force_rebuild_ = false;
+  if (rebuild_due()) rebuild_lists();
+  begin_step(complete);
+  if (threaded()) {
+#pragma omp parallel num_threads(2)
+    step_passes(omp_get_num_threads() > 1);
+  } else {
+    step_passes(false);
   }
+  end_step();
+}
+
+bool World::rebuild_due() const {
+  const double move2 = std::max(region_drift_[0].move2, region_drift_[1].move2);
+  return force_rebuild_ || neighbors_.outlived(step_count_) ||
+         (moves_measured_ ? neighbors_.stale_after(grains_.size(), move2, walls_) : neighbors_.stale(grains_, walls_));
+}
+
+void World::rebuild_lists() {
+  complete_step();  // the pending finish needs the list it was computed on
+  neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
+  // A pair's law depends only on its grains' materials: found once a list, not every step.
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));
+  force_rebuild_ = false;
+}
+
+void World::begin_step(bool complete) {
   vel_old_.resize(grains_.size());
   wall_vel_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
@@ -139,11 +157,10 @@ void World::step(bool complete) {
   if (threaded()) {
     step_largest_.assign(4, 0.0);
     ++team_step_;
-#pragma omp parallel num_threads(2)
-    step_passes(omp_get_num_threads() > 1);
-  } else {
-    step_passes(false);
   }
+}
+
+void World::end_step() {
   if (pairs_pending_) {  // the last step's terms, completed by this step's contact pass
     for (std::size_t g = 0; g < Colouring::kGroups; ++g) pending_sums_[g] = fused_sums_[g].total();
     for (const EnergyLedger& part : pending_sums_) ledger_ += part;
@@ -175,7 +192,50 @@ void World::step(bool complete) {
 }
 
 void World::run(std::uint64_t steps) {
-  for (std::uint64_t s = 0; s < steps; ++s) step(s + 1 == steps);
+  run(steps, [steps](std::uint64_t k) { return k + 1 == steps; }, [](std::uint64_t) {});
+}
+
+// The steps of step(), with one parallel region from one neighbour rebuild to the next (a rebuild
+// runs outside it, with its own parallel loops). In the region, after each step's passes thread 0
+// ends the step, runs after(), and begins the next step while thread 1 waits; then both go on, or
+// leave when a rebuild is due, the steps are done, or after() threw.
+void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
+                const std::function<void(std::uint64_t)>& after) {
+  std::uint64_t k = 0;
+  std::exception_ptr error;
+  while (k < steps && !error) {
+    if (rebuild_due()) rebuild_lists();
+    begin_step(complete(k));
+    if (!threaded()) {
+      step_passes(false);
+      end_step();
+      after(k++);
+      continue;
+    }
+    bool leave = false;
+#pragma omp parallel num_threads(2)
+    {
+      const bool team = omp_get_num_threads() > 1;
+      const int t = omp_get_thread_num();
+      while (!leave) {
+        step_passes(team);
+        if (team) team_barrier_.wait(t);  // both regions' results are in
+        if (t == 0) {
+          try {
+            end_step();
+            after(k++);
+            leave = k == steps || rebuild_due() || !threaded();
+            if (!leave) begin_step(complete(k));
+          } catch (...) {
+            error = std::current_exception();
+            leave = true;
+          }
+        }
+        if (team) team_barrier_.wait(t);  // the next step is begun, or the run leaves the region
+      }
+    }
+  }
+  if (error) std::rethrow_exception(error);
 }
 
 // The pairs' finish of a step that left it to the next, as a pass of its own: the velocities are

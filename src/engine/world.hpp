@@ -12,6 +12,7 @@
 //   3. x_{n+1} = x_n + dt v_{n+1}; xi_{n+1} = xi + dt u_t(v_{n+1}).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 
@@ -69,6 +70,13 @@ class World {
   void step(bool complete = true);
   // `steps` steps, each one's finish folded into the next; complete after the last.
   void run(std::uint64_t steps);
+  // `steps` steps k = 0 .. steps - 1, as step(complete(k)) each followed by after(k), the same to
+  // the bit; after() may read the world and throw (the run stops there and the exception comes out
+  // here). On two threads the steps between two neighbour rebuilds share one parallel region:
+  // complete() and after() run on the calling thread while the other waits at a spinning barrier,
+  // instead of a fork and a join a step (two futex wakes, 3 us on this project's VMs).
+  void run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
+           const std::function<void(std::uint64_t)>& after);
   // Does the pending finish, if a step left one; then everything is up to date.
   void complete_step();
   bool step_complete() const { return !pairs_pending_; }
@@ -135,7 +143,12 @@ class World {
  private:
   friend struct WorldStateAccess;  // checkpoints: engine/world_state.hpp
 
+  // step() in its parts: the rebuild when one is due, the bookkeeping before and after the passes.
+  bool rebuild_due() const;
+  void rebuild_lists();
+  void begin_step(bool complete);
   void step_passes(bool team);
+  void end_step();
   void start_step(int region);
   void wall_geometry(int region);
   double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);

@@ -1,5 +1,6 @@
 #include "scenarios/scene_run.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -116,10 +117,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
       budget.begin_stage(world, stage.name);
     }
     const std::uint64_t n = stage_steps(stage, dt);
-    for (std::uint64_t k = resumed_here ? first_k : 0; k < n; ++k) {
-      // The energy ledger and the stretches are read only at a record and at the stage's end:
-      // other steps may leave their finish to the next one (World::step).
-      world.step((step + 1) % record_every == 0 || k + 1 == n);
+    const std::uint64_t k0 = std::min(resumed_here ? first_k : 0, n);  // the stage's steps done before
+    // The energy ledger and the stretches are read only at a record and at the stage's end: other
+    // steps may leave their finish to the next one (World::step).
+    auto complete = [&](std::uint64_t r) { return (step + 1) % record_every == 0 || k0 + r + 1 == n; };
+    auto after = [&](std::uint64_t r) {
       guard.after_step(world);
       ++step;
       ++in_interval;
@@ -129,12 +131,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
         const bool stop = stop_requested(world.step_count());
         if ((scene.record.checkpoint_every > 0 && step >= next_checkpoint) || stop) {
           if (scene.record.checkpoint_every > 0) next_checkpoint = (step / scene.record.checkpoint_every + 1) * scene.record.checkpoint_every;
-          checkpoint(s, k + 1);
+          checkpoint(s, k0 + r + 1);
           if (stop) throw_interrupted(options.out, step);
         }
       }
       progress.update(stage.name, world.time(), step);
-    }
+    };
+    world.run(n - k0, complete, after);
     budget.end_stage(world);
   }
   if (in_interval > 0) record(scene.stages.empty() ? "end" : scene.stages.back().name);

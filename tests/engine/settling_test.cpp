@@ -6,6 +6,7 @@
 #include <cstring>
 #include <numbers>
 #include <utility>
+#include <vector>
 #include <omp.h>
 
 #include "paper_constants.hpp"
@@ -160,6 +161,98 @@ ThreadRun run_collapsing_lattice(int threads) {
 
 TEST(Determinism, CollapsingLatticeGivesTheSameLedgerOnOneAndTwoThreads) {
   expect_same_run(run_collapsing_lattice(1), run_collapsing_lattice(2));
+}
+
+// World::run(steps, complete, after) against step(complete(k)) then after(k), one step at a time,
+// on two threads: the peer's collapsing lattice (explicit, a rebuild every few tens of steps, so
+// that the run's standing parallel region is left and entered again) and a settling bed (implicit).
+// after() reads the state each step, as a driver's records do; complete() asks for a complete step
+// now and then, so that both the folded and the complete explicit steps are taken.
+World collapsing_lattice() {
+  Grains g;
+  Random rng(1);
+  add_lattice_grains(g, LatticeKind::square, {0.6e-3, 0.6e-3}, 1.2e-3, 50, 60, {kRadius, 0.0}, kDensity, 0, rng);
+  WorldSettings s = settings(2.5e-5, {0.0, -9.81});
+  s.integrator.scheme = Scheme::explicit_euler;
+  return World(std::move(g), box(0.06, 0.12), paper_laws(), s);
+}
+
+struct SteppedRun {
+  std::vector<double> seen;  // what after() read each step: kinetic energy, floor force, time
+  std::vector<Position> positions;
+  EnergyLedger ledger;
+  std::uint64_t rebuilds = 0;
+};
+
+SteppedRun stepped(World w, std::uint64_t steps, bool standing) {
+  omp_set_num_threads(2);
+  SteppedRun out;
+  auto complete = [&](std::uint64_t k) { return k % 97 == 96 || k + 1 == steps; };
+  auto after = [&](std::uint64_t) {
+    out.seen.push_back(w.kinetic_energy());
+    out.seen.push_back(w.walls()[0].force.y);
+    out.seen.push_back(w.time());
+  };
+  const std::uint64_t rebuilds0 = w.neighbor_list().rebuilds();
+  if (standing) {
+    w.run(steps, complete, after);
+  } else {
+    for (std::uint64_t k = 0; k < steps; ++k) {
+      w.step(complete(k));
+      after(k);
+    }
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_TRUE(w.threaded());
+  out.positions = w.grains().pos;
+  out.ledger = w.ledger();
+  out.rebuilds = w.neighbor_list().rebuilds() - rebuilds0;
+  return out;
+}
+
+void expect_same_stepping(const SteppedRun& a, const SteppedRun& b) {
+  ASSERT_EQ(a.seen.size(), b.seen.size());
+  EXPECT_EQ(0, std::memcmp(a.seen.data(), b.seen.data(), a.seen.size() * sizeof(double)));
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(Position)));
+  EXPECT_TRUE(same_ledger(a.ledger, b.ledger));
+  EXPECT_EQ(a.rebuilds, b.rebuilds);
+}
+
+TEST(Determinism, RunWithCallbacksGivesTheBitsOfStepByStep) {
+  const SteppedRun by_run = stepped(collapsing_lattice(), 1200, true);
+  EXPECT_GT(by_run.rebuilds, 5u);  // the region was left and entered again
+  expect_same_stepping(by_run, stepped(collapsing_lattice(), 1200, false));
+  World bed = random_bed(12000, 0.2, 0.12, 1e-4, 3);
+  bed.run(100);
+  expect_same_stepping(stepped(bed, 150, true), stepped(bed, 150, false));
+}
+
+// An exception from after() stops the run at that step and comes out of run(); the world is left
+// after that step, and goes on stepping as one stepped by hand would.
+TEST(Determinism, RunStopsAtTheStepWhoseAfterThrows) {
+  struct Stop {};
+  omp_set_num_threads(2);
+  World a = random_bed(12000, 0.2, 0.12, 1e-4, 3);
+  a.run(100);
+  ASSERT_TRUE(a.threaded());
+  World b = a;
+  std::uint64_t calls = 0;
+  EXPECT_THROW(a.run(
+                   500, [](std::uint64_t) { return false; },
+                   [&](std::uint64_t k) {
+                     ++calls;
+                     if (k == 123) throw Stop{};
+                   }),
+               Stop);
+  EXPECT_EQ(calls, 124u);
+  EXPECT_EQ(a.step_count(), 224u);
+  for (int k = 0; k < 124; ++k) b.step(false);
+  a.run(50);
+  b.run(50);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(0, std::memcmp(a.grains().pos.data(), b.grains().pos.data(), a.grains().size() * sizeof(Position)));
+  EXPECT_TRUE(same_ledger(a.ledger(), b.ledger()));
 }
 
 // Two grain materials (so that neighbouring contacts follow different laws) and a spread of
