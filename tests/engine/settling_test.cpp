@@ -143,14 +143,18 @@ TEST(Determinism, ExplicitSchemeGivesBitIdenticalResultsOnOneAndTwoThreads) {
 // The LAMMPS peer's start (bench/lammps-peer-converged.toml): a square lattice 1.2 mm apart falls
 // onto the floor and its rows collapse, so the grains along the walls get colours of wall
 // contacts only, and the two threads fold each step's finish into the next (World::run).
-ThreadRun run_collapsing_lattice(int threads) {
-  omp_set_num_threads(threads);
+World collapsing_lattice() {
   Grains g;
   Random rng(1);
   add_lattice_grains(g, LatticeKind::square, {0.6e-3, 0.6e-3}, 1.2e-3, 50, 60, {kRadius, 0.0}, kDensity, 0, rng);
   WorldSettings s = settings(2.5e-5, {0.0, -9.81});
   s.integrator.scheme = Scheme::explicit_euler;
-  World w(std::move(g), box(0.06, 0.12), paper_laws(), s);
+  return World(std::move(g), box(0.06, 0.12), paper_laws(), s);
+}
+
+ThreadRun run_collapsing_lattice(int threads) {
+  omp_set_num_threads(threads);
+  World w = collapsing_lattice();
   w.run(2400);
   EXPECT_GT(w.pairs().size(), 2000u);
   omp_set_num_threads(omp_get_num_procs());
@@ -168,15 +172,6 @@ TEST(Determinism, CollapsingLatticeGivesTheSameLedgerOnOneAndTwoThreads) {
 // that the run's standing parallel region is left and entered again) and a settling bed (implicit).
 // after() reads the state each step, as a driver's records do; complete() asks for a complete step
 // now and then, so that both the folded and the complete explicit steps are taken.
-World collapsing_lattice() {
-  Grains g;
-  Random rng(1);
-  add_lattice_grains(g, LatticeKind::square, {0.6e-3, 0.6e-3}, 1.2e-3, 50, 60, {kRadius, 0.0}, kDensity, 0, rng);
-  WorldSettings s = settings(2.5e-5, {0.0, -9.81});
-  s.integrator.scheme = Scheme::explicit_euler;
-  return World(std::move(g), box(0.06, 0.12), paper_laws(), s);
-}
-
 struct SteppedRun {
   std::vector<double> seen;  // what after() read each step: kinetic energy, floor force, time
   std::vector<Position> positions;
