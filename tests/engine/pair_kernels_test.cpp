@@ -84,12 +84,10 @@ void explicit_pass(Bed& b, const ContactLawTable& t, Pass pass, bool vector, boo
 
 void expect_same_bed(const Bed& a, const Bed& b) {
   EXPECT_TRUE(same_bytes(a.grains.vel, b.grains.vel));
-  ContactSet& pa = const_cast<ContactSet&>(a.pairs);
-  ContactSet& pb = const_cast<ContactSet&>(b.pairs);
   std::vector<const void*> arrays_b;
-  pb.for_each_array([&](const auto& v) { arrays_b.push_back(&v); });
+  b.pairs.for_each_array([&](const auto& v) { arrays_b.push_back(&v); });
   std::size_t m = 0;
-  pa.for_each_array([&](const auto& v) {
+  a.pairs.for_each_array([&](const auto& v) {
     using V = std::decay_t<decltype(v)>;
     EXPECT_TRUE(same_bytes(v, *static_cast<const V*>(arrays_b[m++])));
   });
