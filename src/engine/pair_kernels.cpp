@@ -16,6 +16,7 @@ PairView PairView::of(ContactSet& s, Grains& g, const ContactLawTable& laws, dou
   v.start_approach = s.gain_n.data(), v.start_slide = s.gain_t.data();
   v.radius = g.radius.data(), v.inverse = g.inverse.data(), v.laws = laws.data();
   v.dt = dt, v.warm_start = warm_start;
+  v.prefetch = s.size() >= kPrefetchPairs;
   return v;
 }
 

@@ -27,6 +27,11 @@ struct ImpulseLog {
   std::size_t origin;
 };
 
+// From this many candidates on, the vector kernels prefetch the arrays they stream: a list of
+// 2^18 candidates (about 90 000 grains) streams some 45 MB a pass, beyond the last-level cache,
+// from memory. Below it the prefetches only cost (6 % at 3 000 grains, docs/performance.md item 31).
+inline constexpr std::size_t kPrefetchPairs = std::size_t(1) << 18;
+
 // Raw views of the arrays the kernels read and write.
 struct PairView {
   const std::uint32_t* i;
@@ -54,6 +59,7 @@ struct PairView {
   // Set: the explicit passes write each touching pair's velocity changes here instead of adding
   // them to vel (the grains' velocities are then not written).
   const ImpulseLog* log = nullptr;
+  bool prefetch = false;  // the list has kPrefetchPairs candidates or more
 
   static PairView of(ContactSet& pairs, Grains& grains, const ContactLawTable& laws, double dt, bool warm_start,
                      const Velocity* vel_start = nullptr);

@@ -109,6 +109,22 @@ SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t*
   }
 }
 
+// Software prefetch, kPrefetchAhead candidates ahead of a pass that takes eight at a time from k,
+// of the line of each array that will hold them: a line of doubles every eight candidates, of
+// indices every sixteen, of flags every sixty-four. A big bed streams its candidate arrays from
+// memory, more of them at once than the hardware prefetcher follows (PairView::prefetch).
+constexpr std::size_t kPrefetchAhead = 128;
+template <class T>
+SHEARBOX_AVX512 inline void prefetch_line(const T* array, std::size_t k) {
+  constexpr std::size_t per_line = 64 / sizeof(T);
+  const std::size_t f = k + kPrefetchAhead;
+  if (f % per_line < 8) _mm_prefetch(reinterpret_cast<const char*>(array + f), _MM_HINT_T0);
+}
+template <class... T>
+SHEARBOX_AVX512 inline void prefetch_lines(std::size_t k, const T*... arrays) {
+  (prefetch_line(arrays, k), ...);
+}
+
 // The laws of eight pairs: broadcast when they share one (the usual case), gathered otherwise.
 struct Laws8 {
   __m512d kn, ks, eta_n, eta_s, mu;
@@ -222,6 +238,9 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
+    if (p.prefetch)
+      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
+                     p.gain_n, p.gain_t, p.dash_n, p.dash_t);
     const Laws8 law = laws_of(p, k);
     const Geometry8 g = pair_geometry(p, k, law, _mm512_loadu_pd(p.xi + k));
     const __mmask8 m = g.m;
@@ -369,6 +388,9 @@ SHEARBOX_AVX512 void explicit_pairs_fused_avx512(const PairView& p, std::size_t 
   Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
+    if (p.prefetch)
+      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
+                     p.start_approach, p.start_slide, p.dash_n, p.dash_t);
     // The last step's end velocities are this step's starting ones: read once for both halves.
     const Laws8 law = laws_of(p, k);
     const Velocities8 a = load_velocities(p.vel_start, p.i + k), b = load_velocities(p.vel_start, p.j + k);
@@ -384,6 +406,9 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
   __m512d largest = zero;
   std::size_t n = begin;
   for (; n + 8 <= end; n += 8) {
+    if (p.prefetch)
+      prefetch_lines(n, p.i, p.j, p.law, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
+                     p.gain_n, p.gain_t, p.dash_n, p.dash_t);
     const __mmask8 m = load_mask(p.active + n);
     if (m == 0) continue;
     Velocities8 a = load_velocities(p.vel, p.i + n), b = load_velocities(p.vel, p.j + n);
