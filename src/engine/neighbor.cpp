@@ -128,7 +128,7 @@ HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const st
 // Also tells, candidate by candidate, which were touching at the last step.
 void apply_history(ContactSet& set, const HistoryIndex& h, std::vector<std::uint8_t>& touching) {
   touching.assign(set.size(), 0);
-  for (std::size_t k = 0; k < set.size(); ++k) {
+  parallel_for(set.size(), [&](std::size_t k) {
     const std::uint32_t i = set.first[k], j = set.second[k];
     for (std::uint32_t m = h.start[i]; m < h.start[i + 1]; ++m) {
       if (h.items[m].second != j) continue;
@@ -138,7 +138,7 @@ void apply_history(ContactSet& set, const HistoryIndex& h, std::vector<std::uint
       set.dash_t[k] = h.items[m].dash_t;
       break;
     }
-  }
+  });
 }
 
 // The candidates' identities (first, second) of `set`, grain by grain in index order, each
@@ -173,6 +173,26 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
     std::copy(found[b].first.begin(), found[b].first.end(), set.first.begin() + std::ptrdiff_t(offset[b]));
     std::copy(found[b].second.begin(), found[b].second.end(), set.second.begin() + std::ptrdiff_t(offset[b]));
   }, 4);
+}
+
+// The per-step arrays sized as the identities, all zero: every other array on each of two threads,
+// for a big list (at a million grains they are 250 MB, which a rebuild zeroes and, where the
+// allocator hands out new pages, faults in). They are allocated here, on the calling thread: with
+// arrays allocated on the other thread (from its own malloc arena) the rebuild at 300 000 grains
+// took 2 to 3 times as long, as if each rebuild faulted their pages in afresh.
+void zero_step_arrays(ContactSet& set) {
+  const std::size_t m = set.size();
+  set.for_each_step_array([m](auto& v) {
+    v.clear();
+    v.reserve(m);
+  });
+  auto half = [&](int which) {
+    int a = 0;
+    set.for_each_step_array([&](auto& v) {
+      if (a++ % 2 == which) v.assign(m, {});
+    });
+  };
+  run_both(m >= kParallelThreshold, [&] { half(0); }, [&] { half(1); });
 }
 
 // The history arrays sized as the identities, zero but for the candidates that persist;
@@ -228,10 +248,7 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   const Searched found = search(grains, walls, pairs, wall_contacts, r_max);
   colouring.split = balanced_split(n, pairs, found.pairs_touching, wall_contacts, found.walls_touching);
   colour_contacts(n, pairs, wall_contacts, colouring, &found.pairs_touching, &found.tile);
-  for (ContactSet* set : {&pairs, &wall_contacts}) {
-    const std::size_t m = set->size();
-    set->for_each_step_array([m](auto& v) { v.assign(m, {}); });
-  }
+  for (ContactSet* set : {&pairs, &wall_contacts}) zero_step_arrays(*set);
 
   grain_ref_ = grains.pos;
   wall_ref_.resize(walls.size());
@@ -376,41 +393,63 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   bucket(pair_key, groups, pair_groups, pairs_by_group);
   bucket(wall_key, groups, wall_groups, walls_by_group);
 
-  // Greedy colouring, group by group; colours are numbered across the groups.
+  // Greedy colouring, group by group; colours are numbered across the groups. The groups of the
+  // two regions share no grain (nor `used` entry), so the regions are coloured at once, each
+  // numbering its colours from 0, and region 1's are then moved past region 0's; the joining
+  // group follows. The colours are those of a colouring of all the groups in turn.
   std::vector<std::uint64_t> used(grain_count, 0);
   std::vector<std::uint32_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
-  std::uint32_t first = 0;
-  for (std::uint32_t group = 0; group < groups; ++group) {
-    if (group % per_region == 0 && group <= joining) colouring.group_begin[group / per_region] = first;
-    std::uint32_t colours = 0;
-    auto pick = [&](std::uint64_t mask) -> std::uint32_t {
-      if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
-                                               "reduce neighbor.skin_max or the size ratio of the grains");
-      const auto c = static_cast<std::uint32_t>(std::countr_one(mask));
-      colours = std::max(colours, c + 1);
-      return c;
-    };
-    for (std::uint32_t m = pair_groups[group]; m < pair_groups[group + 1]; ++m) {
-      const std::uint32_t k = pairs_by_group[m], i = pairs.first[k], j = pairs.second[k];
-      const std::uint32_t c = pick(used[i] | used[j]);
-      pair_colour[k] = first + c;
-      used[i] |= std::uint64_t(1) << c;
-      used[j] |= std::uint64_t(1) << c;
+  // Colours the groups [from, to), numbering from 0; returns the colours they used.
+  auto colour_groups = [&](std::uint32_t from, std::uint32_t to) {
+    std::uint32_t first = 0;
+    for (std::uint32_t group = from; group < to; ++group) {
+      std::uint32_t colours = 0;
+      auto pick = [&](std::uint64_t mask) -> std::uint32_t {
+        if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
+                                                 "reduce neighbor.skin_max or the size ratio of the grains");
+        const auto c = static_cast<std::uint32_t>(std::countr_one(mask));
+        colours = std::max(colours, c + 1);
+        return c;
+      };
+      for (std::uint32_t m = pair_groups[group]; m < pair_groups[group + 1]; ++m) {
+        const std::uint32_t k = pairs_by_group[m], i = pairs.first[k], j = pairs.second[k];
+        const std::uint32_t c = pick(used[i] | used[j]);
+        pair_colour[k] = first + c;
+        used[i] |= std::uint64_t(1) << c;
+        used[j] |= std::uint64_t(1) << c;
+      }
+      for (std::uint32_t m = wall_groups[group]; m < wall_groups[group + 1]; ++m) {
+        const std::uint32_t k = walls_by_group[m], i = wall_contacts.first[k];
+        const std::uint32_t c = pick(used[i]);
+        wall_colour[k] = first + c;
+        used[i] |= std::uint64_t(1) << c;
+      }
+      // The next group starts with no colour used: clear only the grains this one touched.
+      for (std::uint32_t m = pair_groups[group]; m < pair_groups[group + 1]; ++m)
+        used[pairs.first[pairs_by_group[m]]] = used[pairs.second[pairs_by_group[m]]] = 0;
+      for (std::uint32_t m = wall_groups[group]; m < wall_groups[group + 1]; ++m)
+        used[wall_contacts.first[walls_by_group[m]]] = 0;
+      first += colours;
     }
-    for (std::uint32_t m = wall_groups[group]; m < wall_groups[group + 1]; ++m) {
-      const std::uint32_t k = walls_by_group[m], i = wall_contacts.first[k];
-      const std::uint32_t c = pick(used[i]);
-      wall_colour[k] = first + c;
-      used[i] |= std::uint64_t(1) << c;
-    }
-    // The next group starts with no colour used: clear only the grains this one touched.
-    for (std::uint32_t m = pair_groups[group]; m < pair_groups[group + 1]; ++m)
-      used[pairs.first[pairs_by_group[m]]] = used[pairs.second[pairs_by_group[m]]] = 0;
-    for (std::uint32_t m = wall_groups[group]; m < wall_groups[group + 1]; ++m)
-      used[wall_contacts.first[walls_by_group[m]]] = 0;
-    first += colours;
-  }
-  colouring.group_begin[Colouring::kGroups] = first;
+    return first;
+  };
+  // Moves the colours of the groups [from, to) up by `by`.
+  auto shift_groups = [&](std::uint32_t from, std::uint32_t to, std::uint32_t by) {
+    for (std::uint32_t m = pair_groups[from]; m < pair_groups[to]; ++m) pair_colour[pairs_by_group[m]] += by;
+    for (std::uint32_t m = wall_groups[from]; m < wall_groups[to]; ++m) wall_colour[walls_by_group[m]] += by;
+  };
+  std::uint32_t region_colours[2] = {0, 0};
+  run_both(pairs.size() >= kParallelThreshold,
+           [&] { region_colours[0] = colour_groups(0, per_region); },
+           [&] { region_colours[1] = colour_groups(per_region, joining); });
+  const std::uint32_t joining_colours = colour_groups(joining, groups);
+  colouring.group_begin[0] = 0;
+  colouring.group_begin[1] = region_colours[0];
+  colouring.group_begin[2] = region_colours[0] + region_colours[1];
+  colouring.group_begin[3] = colouring.group_begin[2] + joining_colours;
+  shift_groups(per_region, joining, colouring.group_begin[1]);
+  shift_groups(joining, groups, colouring.group_begin[2]);
+  const std::uint32_t first = colouring.group_begin[Colouring::kGroups];
   // Stored colour by colour; within a colour the pairs that `lead` marks first, then the others,
   // each part in list order. The order within a colour changes no velocity (no grain is twice in
   // a colour); the kernels skip eight pairs at once where none touches, so the pairs touching

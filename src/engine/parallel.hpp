@@ -1,9 +1,12 @@
 #pragma once
 // Deterministic parallel loops. Sums are taken over fixed blocks of indices and the block sums
 // added in block order, so a total never depends on the number of threads.
+#include <omp.h>
+
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <thread>
 #include <vector>
 
@@ -23,6 +26,39 @@ void parallel_for(std::size_t n, Body&& body, std::size_t threshold = kParallelT
   const long count = static_cast<long>(n);
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < count; ++k) body(static_cast<std::size_t>(k));
+}
+
+// Runs first() and second(), at once on two threads when `together` and the program has two,
+// else one after the other. The two must touch different data. An exception from either comes
+// out here, first()'s if both throw.
+template <class First, class Second>
+void run_both(bool together, First&& first, Second&& second) {
+  std::exception_ptr error[2];
+  auto guarded = [&](int which) {
+    try {
+      if (which == 0) {
+        first();
+      } else {
+        second();
+      }
+    } catch (...) {
+      error[which] = std::current_exception();
+    }
+  };
+  if (together && omp_get_max_threads() > 1) {
+#pragma omp parallel num_threads(2)
+    {
+      if (omp_get_num_threads() == 1) {
+        guarded(0), guarded(1);
+      } else {
+        guarded(omp_get_thread_num());
+      }
+    }
+  } else {
+    guarded(0), guarded(1);
+  }
+  for (const std::exception_ptr& e : error)
+    if (e) std::rethrow_exception(e);
 }
 
 // Acc must be default-constructible to zero and have operator+=.

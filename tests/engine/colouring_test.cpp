@@ -2,6 +2,7 @@
 // exactly one colour, no grain twice in a colour (pairs and wall contacts together), the colours
 // of each region touching only that region's grains, and the pairs stored colour by colour.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -116,6 +117,53 @@ TEST(Colouring, WideBedIsColouredTileByTile) {
   }
   EXPECT_GT(c.colours(), 40u);  // four tiles and more, each with its own colours
   EXPECT_LE(backwards, 2u);
+}
+
+// A list long enough for the rebuild's parallel parts (the two regions coloured at once, the
+// arrays zeroed and permuted on two threads) comes out the same as on one thread, to the bit.
+TEST(Colouring, ALongListIsBuiltTheSameOnOneThreadAndTwo) {
+  constexpr std::size_t kRows = 40, kCols = 600;
+  const double width = 2.0 * kRadius * double(kCols) + kRadius;
+  Grains g;
+  for (std::size_t j = 0; j < kRows; ++j)
+    for (std::size_t i = 0; i < kCols; ++i)
+      g.add({kRadius + 2.0 * kRadius * double(i) + (j % 2 ? kRadius : 0.0), kRadius + std::sqrt(3.0) * kRadius * double(j)},
+            {}, kRadius, kDensity, 0);
+  Walls walls{Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
+  World w(std::move(g), std::move(walls), paper_laws(), settings(1e-4, {0.0, -9.81}));
+  w.run(20);  // the contacts gather history: stretches and dashpot forces
+  ASSERT_GT(w.pairs().size(), 2 * kParallelThreshold);
+  struct Built {
+    Grains grains;
+    ContactSet pairs, walls;
+    Colouring colouring;
+  };
+  auto rebuilt_on = [&](int threads) {
+    omp_set_num_threads(threads);
+    Built b{w.grains(), w.pairs(), w.wall_contacts(), {}};
+    NeighborList list(w.settings().neighbor);
+    list.rebuild(b.grains, w.walls(), b.pairs, b.walls, b.colouring, 0, false);
+    omp_set_num_threads(omp_get_num_procs());
+    return b;
+  };
+  const Built one = rebuilt_on(1), two = rebuilt_on(2);
+  EXPECT_EQ(one.pairs.first, two.pairs.first);
+  EXPECT_EQ(one.pairs.second, two.pairs.second);
+  EXPECT_EQ(one.pairs.xi, two.pairs.xi);
+  EXPECT_EQ(one.pairs.dash_n, two.pairs.dash_n);
+  EXPECT_EQ(one.pairs.dash_t, two.pairs.dash_t);
+  EXPECT_EQ(one.pairs.nx.size(), one.pairs.size());  // the per-step arrays, zeroed on two threads
+  EXPECT_EQ(two.pairs.law, std::vector<std::uint32_t>(two.pairs.size(), 0));
+  EXPECT_EQ(two.pairs.gain_t, std::vector<double>(two.pairs.size(), 0.0));
+  EXPECT_EQ(one.walls.first, two.walls.first);
+  EXPECT_EQ(one.colouring.pair_offsets, two.colouring.pair_offsets);
+  EXPECT_EQ(one.colouring.wall_order, two.colouring.wall_order);
+  EXPECT_EQ(one.colouring.wall_offsets, two.colouring.wall_offsets);
+  EXPECT_TRUE(std::equal(std::begin(one.colouring.group_begin), std::end(one.colouring.group_begin),
+                         std::begin(two.colouring.group_begin)));
+  EXPECT_GT(one.colouring.group_begin[2], one.colouring.group_begin[1]);  // region 1 has colours of its own
+  // The history came through: some pairs carry a stretch.
+  EXPECT_TRUE(std::any_of(one.pairs.xi.begin(), one.pairs.xi.end(), [](double x) { return x != 0.0; }));
 }
 
 // The split is the first grain at which region 0 holds half the work: a candidate counts 1, and
