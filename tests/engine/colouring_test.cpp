@@ -30,6 +30,19 @@ World settled_bed() {
   return w;
 }
 
+// A hex lattice of touching disks, `rows` deep and `cols` wide, on a floor, under gravity.
+double hex_bed_width(std::size_t cols) { return 2.0 * kRadius * double(cols) + kRadius; }
+World hex_bed(std::size_t rows, std::size_t cols) {
+  Grains g;
+  for (std::size_t j = 0; j < rows; ++j)
+    for (std::size_t i = 0; i < cols; ++i)
+      g.add({kRadius + 2.0 * kRadius * double(i) + (j % 2 ? kRadius : 0.0), kRadius + std::sqrt(3.0) * kRadius * double(j)},
+            {}, kRadius, kDensity, 0);
+  const double width = hex_bed_width(cols);
+  Walls walls{Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
+  return World(std::move(g), std::move(walls), paper_laws(), settings(1e-4, {0.0, -9.81}));
+}
+
 TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   const World w = settled_bed();
   ASSERT_GT(w.neighbor_list().rebuilds(), 3u);
@@ -88,14 +101,8 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
 // at most two tiles' width, and the colours are visited from one end of the bed to the other.
 TEST(Colouring, WideBedIsColouredTileByTile) {
   constexpr std::size_t kRows = 20, kCols = 600;
-  const double width = 2.0 * kRadius * double(kCols) + kRadius;
-  Grains g;
-  for (std::size_t j = 0; j < kRows; ++j)
-    for (std::size_t i = 0; i < kCols; ++i)
-      g.add({kRadius + 2.0 * kRadius * double(i) + (j % 2 ? kRadius : 0.0), kRadius + std::sqrt(3.0) * kRadius * double(j)},
-            {}, kRadius, kDensity, 0);
-  Walls walls{Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
-  World w(std::move(g), std::move(walls), paper_laws(), settings(1e-4, {0.0, -9.81}));
+  const double width = hex_bed_width(kCols);
+  World w = hex_bed(kRows, kCols);
   w.step();  // the first build reorders the grains into tile order
   const Colouring& c = w.colouring();
   const ContactSet& pairs = w.pairs();
@@ -120,17 +127,11 @@ TEST(Colouring, WideBedIsColouredTileByTile) {
 }
 
 // A list long enough for the rebuild's parallel parts (the two regions coloured at once, the
-// arrays zeroed and permuted on two threads) comes out the same as on one thread, to the bit.
+// per-step arrays zeroed half on each thread, the history applied in a parallel loop) comes out
+// the same as on one thread, to the bit.
 TEST(Colouring, ALongListIsBuiltTheSameOnOneThreadAndTwo) {
   constexpr std::size_t kRows = 40, kCols = 600;
-  const double width = 2.0 * kRadius * double(kCols) + kRadius;
-  Grains g;
-  for (std::size_t j = 0; j < kRows; ++j)
-    for (std::size_t i = 0; i < kCols; ++i)
-      g.add({kRadius + 2.0 * kRadius * double(i) + (j % 2 ? kRadius : 0.0), kRadius + std::sqrt(3.0) * kRadius * double(j)},
-            {}, kRadius, kDensity, 0);
-  Walls walls{Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
-  World w(std::move(g), std::move(walls), paper_laws(), settings(1e-4, {0.0, -9.81}));
+  World w = hex_bed(kRows, kCols);
   w.run(20);  // the contacts gather history: stretches and dashpot forces
   ASSERT_GT(w.pairs().size(), 2 * kParallelThreshold);
   struct Built {
