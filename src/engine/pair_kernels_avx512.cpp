@@ -11,6 +11,7 @@
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 
+#include <cstdint>
 #include <cstring>
 
 #include "engine/contact_solve.hpp"
@@ -114,11 +115,15 @@ SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t*
 // indices every sixteen, of flags every sixty-four. A big bed streams its candidate arrays from
 // memory, more of them at once than the hardware prefetcher follows (PairView::prefetch).
 constexpr std::size_t kPrefetchAhead = 128;
+// The address is found in integers: near the end of a run it may lie past the array (a prefetch
+// never faults), where pointer arithmetic would be undefined.
 template <class T>
 SHEARBOX_AVX512 inline void prefetch_line(const T* array, std::size_t k) {
   constexpr std::size_t per_line = 64 / sizeof(T);
   const std::size_t f = k + kPrefetchAhead;
-  if (f % per_line < 8) _mm_prefetch(reinterpret_cast<const char*>(array + f), _MM_HINT_T0);
+  if (f % per_line >= 8) return;
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(array) + f * sizeof(T);
+  _mm_prefetch(reinterpret_cast<const char*>(at), _MM_HINT_T0);
 }
 template <class... T>
 SHEARBOX_AVX512 inline void prefetch_lines(std::size_t k, const T*... arrays) {
