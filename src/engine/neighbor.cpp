@@ -176,7 +176,7 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
 }
 
 // The per-step arrays sized as the identities, all zero: every other array on each of two threads,
-// for a big list (at a million grains they are 250 MB, which a rebuild zeroes and, where the
+// for a big list (at a million grains they are about 210 MB, which a rebuild zeroes and, where the
 // allocator hands out new pages, faults in). They are allocated here, on the calling thread: with
 // arrays allocated on the other thread (from its own malloc arena) the rebuild at 300 000 grains
 // took 2 to 3 times as long, as if each rebuild faulted their pages in afresh.

@@ -153,7 +153,8 @@ TEST(Colouring, ALongListIsBuiltTheSameOnOneThreadAndTwo) {
   EXPECT_EQ(one.pairs.xi, two.pairs.xi);
   EXPECT_EQ(one.pairs.dash_n, two.pairs.dash_n);
   EXPECT_EQ(one.pairs.dash_t, two.pairs.dash_t);
-  EXPECT_EQ(one.pairs.nx.size(), one.pairs.size());  // the per-step arrays, zeroed on two threads
+  // The per-step arrays: sized on one thread; zero on two (law zeroed by the first, gain_t by the second).
+  EXPECT_EQ(one.pairs.nx.size(), one.pairs.size());
   EXPECT_EQ(two.pairs.law, std::vector<std::uint32_t>(two.pairs.size(), 0));
   EXPECT_EQ(two.pairs.gain_t, std::vector<double>(two.pairs.size(), 0.0));
   EXPECT_EQ(one.walls.first, two.walls.first);
