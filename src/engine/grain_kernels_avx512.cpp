@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "engine/avx512.hpp"
+#include "engine/vector_isa.hpp"
 #include "engine/grain_kernels.hpp"
 
 namespace shearbox {

@@ -3,13 +3,14 @@
 // pass (contact geometry at x_n, springs and warm-started dashpot forces as impulses) and its
 // Gauss-Seidel sweep of the dashpots; the explicit scheme's one pass (with, when the last step
 // left it, that step's finish folded in); and the finishing pass of both. No grain appears twice
-// in a colour, so the pairs of a run are independent and may be handled eight at a time; the
-// vector kernels (AVX-512, used where the processor has it) repeat the scalar arithmetic of
-// contact_solve.hpp operation for operation and give the same bits.
+// in a colour, so the pairs of a run are independent and may be handled eight or four at a time;
+// the vector kernels (AVX-512 eight at a time, AVX2 four, the widest the processor has; see
+// KernelSet) repeat the scalar arithmetic of contact_solve.hpp operation for operation and give
+// the same bits.
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/avx512.hpp"
+#include "engine/vector_isa.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
 #include "engine/energy.hpp"
@@ -70,6 +71,7 @@ struct PairView {
 // forces applied as impulses.
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
+void spring_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end);
 
 // The explicit scheme's one pass over [begin, end): geometry, springs and the dashpots at the
 // step's starting velocities (vel_start), capped as the contact law says, applied as one impulse.
@@ -77,14 +79,17 @@ void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 // With p.log set, the impulses go to the log instead of the grains.
 void explicit_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
+void explicit_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end);
 
 // One visit of every active pair in [begin, end); returns the largest velocity change, m/s.
 double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
+double sweep_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end);
 
 // The energy terms of the finishing pass, lane by lane: contact k of a run that starts at
 // `origin` adds to lane (k - origin) % 8, and the lanes are added in order at the end. So the
-// vector kernel, which takes eight contacts at a time, and the scalar loop give the same bits.
+// vector kernels, which take eight contacts at a time (or two blocks of four), and the scalar loop
+// give the same bits.
 // A cache line to itself: two threads add to the sums of their own groups at once.
 struct alignas(64) FinishSums {
   double normal[8] = {}, tangential[8] = {}, slip[8] = {}, opening[8] = {};
@@ -101,6 +106,8 @@ void finish_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end, 
                          const Velocity* end_vel, const Velocity* start_vel);
 void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums,
                          const Velocity* end_vel, const Velocity* start_vel);
+void finish_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums,
+                       const Velocity* end_vel, const Velocity* start_vel);
 
 // The explicit scheme with the last step's finishing pass folded in: for each contact of
 // [begin, end), first the finish of the last step (its end velocities are this step's starting
@@ -109,5 +116,6 @@ void finish_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end, 
 void explicit_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin,
                                  FinishSums& sums);
 void explicit_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
+void explicit_pairs_fused_avx2(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
 
 }  // namespace shearbox

@@ -16,6 +16,7 @@
 
 #include "engine/contact_solve.hpp"
 #include "engine/pair_kernels.hpp"
+#include "engine/prefetch.hpp"
 
 namespace shearbox {
 
@@ -23,12 +24,6 @@ static_assert(sizeof(Velocity) == 3 * sizeof(double), "velocities are read as 3 
 static_assert(sizeof(Position) == 2 * sizeof(double) && sizeof(InverseMass) == 2 * sizeof(double),
               "positions and inverse masses are read as 2 doubles a grain");
 static_assert(sizeof(ContactLaw) == 5 * sizeof(double), "laws are gathered as 5 doubles a law");
-
-bool avx512_available() {
-  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                                __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
-  return available;
-}
 
 namespace {
 
@@ -108,26 +103,6 @@ SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t*
     _mm_storeu_pd(&out.vx, _mm_load_pd(xy + 2 * k));
     out.w = w[k];
   }
-}
-
-// Software prefetch, kPrefetchAhead candidates ahead of a pass that takes eight at a time from k,
-// of the line of each array that will hold them: a line of doubles every eight candidates, of
-// indices every sixteen, of flags every sixty-four. A big bed streams its candidate arrays from
-// memory, more of them at once than the hardware prefetcher follows (PairView::prefetch).
-constexpr std::size_t kPrefetchAhead = 128;
-// The address is found in integers: near the end of a run it may lie past the array (a prefetch
-// never faults), where pointer arithmetic would be undefined.
-template <class T>
-SHEARBOX_AVX512 inline void prefetch_line(const T* array, std::size_t k) {
-  constexpr std::size_t per_line = 64 / sizeof(T);
-  const std::size_t f = k + kPrefetchAhead;
-  if (f % per_line >= 8) return;
-  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(array) + f * sizeof(T);
-  _mm_prefetch(reinterpret_cast<const char*>(at), _MM_HINT_T0);
-}
-template <class... T>
-SHEARBOX_AVX512 inline void prefetch_lines(std::size_t k, const T*... arrays) {
-  (prefetch_line(arrays, k), ...);
 }
 
 // The laws of eight pairs: broadcast when they share one (the usual case), gathered otherwise.

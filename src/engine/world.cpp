@@ -8,8 +8,7 @@
 
 #include "engine/contact_solve.hpp"
 #include "engine/geometry.hpp"
-#include "engine/grain_kernels.hpp"
-#include "engine/pair_kernels.hpp"
+#include "engine/kernel_set.hpp"
 #include "engine/parallel.hpp"
 
 namespace shearbox {
@@ -58,6 +57,11 @@ World::World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings set
       neighbors_(settings.neighbor) {}
 
 bool World::threaded() const { return pairs_.size() >= kPairsParallel && omp_get_max_threads() > 1; }
+
+const KernelSet& World::kernels() const {
+  const IntegratorSettings& s = settings_.integrator;
+  return kernel_set(s.vector_kernel ? std::min(widest_vector_isa(), s.widest_kernels) : VectorIsa::scalar);
+}
 
 // The grains of region r (Colouring): those below the split, or from it on.
 std::pair<std::size_t, std::size_t> World::region_grains(int r) const {
@@ -296,11 +300,7 @@ void World::start_step(int region) {
   const double dt = settings_.dt;
   const Vec2 g = settings_.gravity;
   const auto [begin, end] = region_grains(region);
-  if (vector_kernels()) {
-    start_grains_avx512(grains_.vel.data(), vel_old_.data(), begin, end, dt, g);
-  } else {
-    start_grains_scalar(grains_.vel.data(), vel_old_.data(), begin, end, dt, g);
-  }
+  kernels().start_grains(grains_.vel.data(), vel_old_.data(), begin, end, dt, g);
 }
 
 // The wall contacts of a region, grain by grain (a joint of two walls is decided over all the
@@ -384,13 +384,9 @@ void World::apply_springs(bool team) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, settings_.integrator.warm_start);
-  const bool vector = vector_kernels();
+  const KernelSet& kernels = this->kernels();
   auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
-    if (vector) {
-      spring_pairs_avx512(view, begin, end);
-    } else {
-      spring_pairs_scalar(view, begin, end);
-    }
+    kernels.spring_pairs(view, begin, end);
     return 0.0;
   };
   ContactSet& w = wall_contacts_;
@@ -410,9 +406,9 @@ void World::solve_dashpots_implicit(bool team) {
   const double dt = settings_.dt;
   const IntegratorSettings& set = settings_.integrator;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, set.warm_start);
-  const bool vector = vector_kernels();
+  const KernelSet& kernels = this->kernels();
   auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
-    return vector ? sweep_pairs_avx512(view, begin, end) : sweep_pairs_scalar(view, begin, end);
+    return kernels.sweep_pairs(view, begin, end);
   };
   Grains& g = grains_;
   ContactSet& w = wall_contacts_;
@@ -467,20 +463,13 @@ void World::apply_forces_explicit(bool team, bool log_joining) {
   const double dt = settings_.dt;
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, false, vel_old_.data());
-  const bool vector = vector_kernels();
+  const KernelSet& kernels = this->kernels();
   const bool fused = pairs_pending_;
   auto pair_run_with = [&](const PairView& v, std::size_t begin, std::size_t end, std::size_t group) {
     if (fused) {
-      FinishSums& sums = fused_sums_[group];
-      if (vector) {
-        explicit_pairs_fused_avx512(v, begin, end, sums);
-      } else {
-        explicit_pairs_fused_scalar(v, begin, end, begin, sums);
-      }
-    } else if (vector) {
-      explicit_pairs_avx512(v, begin, end);
+      kernels.explicit_pairs_fused(v, begin, end, fused_sums_[group]);
     } else {
-      explicit_pairs_scalar(v, begin, end);
+      kernels.explicit_pairs(v, begin, end);
     }
     return 0.0;
   };
@@ -565,16 +554,10 @@ void World::finish_contact(ContactSet& s, std::size_t k, const Velocity& i_new, 
 EnergyLedger World::finish_pairs(int group) {
   const PairView view = PairView::of(pairs_, grains_, laws_, settings_.dt, false, vel_old_.data());
   const Velocity* start = settings_.integrator.scheme == Scheme::implicit_dashpots ? vel_old_.data() : nullptr;
-  const bool vector = vector_kernels();
+  const KernelSet& kernels = this->kernels();
   FinishSums sums;
-  for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c) {
-    const std::size_t begin = colouring_.pair_offsets[c], end = colouring_.pair_offsets[c + 1];
-    if (vector) {
-      finish_pairs_avx512(view, begin, end, sums, grains_.vel.data(), start);
-    } else {
-      finish_pairs_scalar(view, begin, end, begin, sums, grains_.vel.data(), start);
-    }
-  }
+  for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c)
+    kernels.finish_pairs(view, colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1], sums, grains_.vel.data(), start);
   return sums.total();
 }
 
@@ -606,9 +589,7 @@ void World::drift(int region) {
   const auto [begin, end] = region_grains(region);
   const Position* ref = neighbors_.reference_positions().data();  // sized as the grains: step() rebuilt
   region_drift_[std::size_t(region)] =
-      vector_kernels()
-          ? drift_grains_avx512(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref, begin, end, settings_.dt)
-          : drift_grains_scalar(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref, begin, end, settings_.dt);
+      kernels().drift_grains(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref, begin, end, settings_.dt);
 }
 
 double World::kinetic_energy() const {

@@ -19,7 +19,7 @@
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
 #include "engine/energy.hpp"
-#include "engine/grain_kernels.hpp"
+#include "engine/kernel_set.hpp"
 #include "engine/grains.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/pair_kernels.hpp"
@@ -38,8 +38,10 @@ struct IntegratorSettings {
   int max_sweeps = 50;       // Gauss-Seidel sweeps per step at most
   double tolerance = 1e-6;   // m/s: stop when no sweep changes a contact's velocity by more
   bool warm_start = true;    // start each step from the last step's dashpot forces
-  bool vector_kernel = true; // sweep eight pairs at a time where the processor has AVX-512
-                             // (the same bits as the scalar loop; off only to compare the two)
+  bool vector_kernel = true; // visit eight pairs at a time where the processor has AVX-512, four
+                             // where it has AVX2 (the same bits as the scalar loop; off only to
+                             // compare the two)
+  VectorIsa widest_kernels = VectorIsa::avx512;  // narrower only to compare the vector kernels
 };
 
 struct WorldSettings {
@@ -165,8 +167,8 @@ class World {
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   template <class PairRun, class WallVisit>
   double in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::size_t group);
-  // The AVX-512 kernels, unless the settings ask for the scalar loops (the same bits).
-  bool vector_kernels() const { return settings_.integrator.vector_kernel && avx512_available(); }
+  // The widest kernels this processor runs, unless the settings ask for narrower (the same bits).
+  const KernelSet& kernels() const;
 
   Grains grains_;
   Walls walls_;

@@ -1,0 +1,31 @@
+#pragma once
+// Software prefetch for the vector kernels' passes over long candidate lists (PairView::prefetch):
+// a big bed streams its candidate arrays from memory, more of them at once than the hardware
+// prefetcher follows.
+#include <xmmintrin.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace shearbox {
+
+// kPrefetchAhead candidates ahead of a pass that takes eight at a time from k, the line of each
+// array that will hold them: a line of doubles every eight candidates, of indices every sixteen,
+// of flags every sixty-four.
+inline constexpr std::size_t kPrefetchAhead = 128;
+// The address is found in integers: near the end of a run it may lie past the array (a prefetch
+// never faults), where pointer arithmetic would be undefined.
+template <class T>
+inline void prefetch_line(const T* array, std::size_t k) {
+  constexpr std::size_t per_line = 64 / sizeof(T);
+  const std::size_t f = k + kPrefetchAhead;
+  if (f % per_line >= 8) return;
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(array) + f * sizeof(T);
+  _mm_prefetch(reinterpret_cast<const char*>(at), _MM_HINT_T0);
+}
+template <class... T>
+inline void prefetch_lines(std::size_t k, const T*... arrays) {
+  (prefetch_line(arrays, k), ...);
+}
+
+}  // namespace shearbox
