@@ -1,5 +1,5 @@
-// The passes over the grains (engine/grain_kernels.hpp): the AVX-512 versions give the scalar
-// loops' bits on ranges that do not fill whole vectors, and both see a non-finite grain and the
+// The passes over the grains (engine/grain_kernels.hpp): the AVX2 and AVX-512 versions give the
+// scalar loops' bits on ranges that do not fill whole vectors, and both see a non-finite grain and the
 // largest move from the reference positions.
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "engine/grain_kernels.hpp"
-#include "engine/pair_kernels.hpp"
+#include "engine/kernel_set.hpp"
+#include "vector_isas.hpp"
 
 namespace shearbox::test {
 namespace {
@@ -40,20 +40,21 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-TEST(GrainKernels, VectorPassesGiveTheScalarBits) {
-  if (!avx512_available()) GTEST_SKIP() << "this processor has no AVX-512: only the scalar loops run here";
-  for (std::size_t n : {1u, 7u, 8u, 13u, 1000u, 1003u}) {
+// Each vector kind on ranges that fill no vector, one, or many with a tail, from an aligned start
+// and from one past it.
+void expect_scalar_bits(const KernelSet& vector) {
+  for (std::size_t n : {1u, 3u, 4u, 7u, 8u, 13u, 1000u, 1003u}) {
     for (std::size_t begin : {std::size_t{0}, std::size_t{1}}) {
       if (begin >= n) continue;
       Bed s = random_bed(n, unsigned(n)), v = s;
       const double dt = 2.5e-5;
       const Vec2 g{0.3, -9.81};
       start_grains_scalar(s.vel.data(), s.vel_old.data(), begin, n, dt, g);
-      start_grains_avx512(v.vel.data(), v.vel_old.data(), begin, n, dt, g);
+      vector.start_grains(v.vel.data(), v.vel_old.data(), begin, n, dt, g);
       EXPECT_TRUE(same_bytes(s.vel, v.vel)) << n;
       EXPECT_TRUE(same_bytes(s.vel_old, v.vel_old)) << n;
       const DriftResult a = drift_grains_scalar(s.pos.data(), s.angle.data(), s.vel.data(), s.ref.data(), begin, n, dt);
-      const DriftResult b = drift_grains_avx512(v.pos.data(), v.angle.data(), v.vel.data(), v.ref.data(), begin, n, dt);
+      const DriftResult b = vector.drift_grains(v.pos.data(), v.angle.data(), v.vel.data(), v.ref.data(), begin, n, dt);
       EXPECT_TRUE(same_bytes(s.pos, v.pos)) << n;
       EXPECT_TRUE(same_bytes(s.angle, v.angle)) << n;
       EXPECT_TRUE(a.finite && b.finite);
@@ -64,8 +65,16 @@ TEST(GrainKernels, VectorPassesGiveTheScalarBits) {
   // Spins of -0 in every lane of a whole vector stay -0.
   Bed s = random_bed(8, 1);
   for (Velocity& v : s.vel) v.w = -0.0;
-  start_grains_avx512(s.vel.data(), s.vel_old.data(), 0, 8, 1e-4, {0.0, -9.81});
+  vector.start_grains(s.vel.data(), s.vel_old.data(), 0, 8, 1e-4, {0.0, -9.81});
   for (const Velocity& v : s.vel) EXPECT_TRUE(std::signbit(v.w) && v.w == 0.0);
+}
+
+TEST(GrainKernels, VectorPassesGiveTheScalarBits) {
+  if (vector_isas().empty()) GTEST_SKIP() << "this processor has no AVX2: only the scalar loops run here";
+  for (VectorIsa isa : vector_isas()) {
+    SCOPED_TRACE(name_of(isa));
+    expect_scalar_bits(kernel_set(isa));
+  }
 }
 
 // The largest move is the closed form of the one grain that moved far; a NaN spin or an
@@ -73,7 +82,7 @@ TEST(GrainKernels, VectorPassesGiveTheScalarBits) {
 TEST(GrainKernels, DriftFindsTheLargestMoveAndAnyNonFiniteGrain) {
   using Drift = DriftResult (*)(Position*, double*, const Velocity*, const Position*, std::size_t, std::size_t, double);
   std::vector<Drift> drifts{drift_grains_scalar};
-  if (avx512_available()) drifts.push_back(drift_grains_avx512);
+  for (VectorIsa isa : vector_isas()) drifts.push_back(kernel_set(isa).drift_grains);
   for (Drift drift : drifts) {
     for (std::size_t bad : {0u, 5u, 17u, 20u}) {
       Bed b = random_bed(21, 3);

@@ -1,24 +1,27 @@
 // The explicit pass with its impulses logged (ImpulseLog, engine/pair_kernels.hpp): adding each
 // logged change to its grain afterwards, in the pairs' order, gives the bits of adding the impulses
-// at once, for the scalar loop and the AVX-512 kernel, with the finish folded in or not. The bed
-// has pairs touching and apart, and velocity components of -0.0 and +0.0 under impulses that are
+// at once, for the scalar loop and the AVX2 and AVX-512 kernels, with the finish folded in or not;
+// and every vector pass gives the scalar loop's bits. The bed has pairs touching and apart, and velocity components of -0.0 and +0.0 under impulses that are
 // exactly zero along them, where the sign of a zero sum depends on how it was added.
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
 #include "engine/grains.hpp"
-#include "engine/pair_kernels.hpp"
+#include "engine/kernel_set.hpp"
+#include "vector_isas.hpp"
 
 namespace shearbox::test {
 namespace {
 
 constexpr double kRadius = 0.5e-3, kDensity = 1607.0, kDt = 2.5e-5;
 
-// 19 pairs (two vectors of eight and a tail of three), grain 2p with grain 2p + 1: no grain twice.
+// 23 pairs, grain 2p with grain 2p + 1 (no grain twice): two vectors of eight and a tail of seven
+// for AVX-512, and for AVX2 two blocks of eight, one of four and a tail of three.
 // Pairs along x press straight on, so that the impulse along y is exactly zero; every fourth pair
 // is apart; the others meet at an angle.
 struct Bed {
@@ -27,7 +30,7 @@ struct Bed {
 };
 Bed make_bed() {
   Bed b;
-  constexpr std::size_t kPairs = 19;
+  constexpr std::size_t kPairs = 23;
   for (std::size_t p = 0; p < kPairs; ++p) {
     const double x = 0.01 * double(p), gap = p % 4 == 3 ? 2.2 * kRadius : 1.9 * kRadius;
     const bool straight = p % 2 == 0;
@@ -58,7 +61,7 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
 enum class Pass { plain, fused };
 
 // One explicit pass over every pair of `b`, the impulses added at once or logged and added after.
-void explicit_pass(Bed& b, const ContactLawTable& t, Pass pass, bool vector, bool logged) {
+void explicit_pass(Bed& b, const ContactLawTable& t, Pass pass, const KernelSet& kernels, bool logged) {
   const std::vector<Velocity> start = b.grains.vel;
   PairView view = PairView::of(b.pairs, b.grains, t, kDt, false, start.data());
   const std::size_t n = b.pairs.size();
@@ -67,9 +70,9 @@ void explicit_pass(Bed& b, const ContactLawTable& t, Pass pass, bool vector, boo
   if (logged) view.log = &record;
   FinishSums sums;
   if (pass == Pass::fused) {
-    vector ? explicit_pairs_fused_avx512(view, 0, n, sums) : explicit_pairs_fused_scalar(view, 0, n, 0, sums);
+    kernels.explicit_pairs_fused(view, 0, n, sums);
   } else {
-    vector ? explicit_pairs_avx512(view, 0, n) : explicit_pairs_scalar(view, 0, n);
+    kernels.explicit_pairs(view, 0, n);
   }
   if (!logged) return;
   ASSERT_TRUE(same_bytes(b.grains.vel, start)) << "a logged pass wrote the grains' velocities";
@@ -93,16 +96,16 @@ void expect_same_bed(const Bed& a, const Bed& b) {
   });
 }
 
-void check(bool vector) {
+void check(const KernelSet& kernels) {
   const ContactLawTable t = laws();
   for (Pass pass : {Pass::plain, Pass::fused}) {
     Bed at_once = make_bed(), logged = make_bed();
     if (pass == Pass::fused) {  // the fused pass finishes what a plain pass left
-      explicit_pass(at_once, t, Pass::plain, vector, false);
-      explicit_pass(logged, t, Pass::plain, vector, false);
+      explicit_pass(at_once, t, Pass::plain, kernels, false);
+      explicit_pass(logged, t, Pass::plain, kernels, false);
     }
-    explicit_pass(at_once, t, pass, vector, false);
-    explicit_pass(logged, t, pass, vector, true);
+    explicit_pass(at_once, t, pass, kernels, false);
+    explicit_pass(logged, t, pass, kernels, true);
     expect_same_bed(at_once, logged);
     std::size_t touching = 0, zeros = 0;
     for (std::size_t k = 0; k < at_once.pairs.size(); ++k) touching += at_once.pairs.active[k];
@@ -113,11 +116,67 @@ void check(bool vector) {
   }
 }
 
-TEST(ImpulseLog, LoggedImpulsesAddedAfterGiveTheBitsOfTheScalarPass) { check(false); }
+TEST(ImpulseLog, LoggedImpulsesAddedAfterGiveTheBitsOfTheScalarPass) { check(kernel_set(VectorIsa::scalar)); }
 
 TEST(ImpulseLog, LoggedImpulsesAddedAfterGiveTheBitsOfTheVectorPass) {
-  if (!avx512_available()) GTEST_SKIP() << "no AVX-512 on this processor";
-  check(true);
+  if (vector_isas().empty()) GTEST_SKIP() << "no AVX2 on this processor";
+  for (VectorIsa isa : vector_isas()) {
+    SCOPED_TRACE(name_of(isa));
+    check(kernel_set(isa));
+  }
+}
+
+// Both schemes' passes in the order a step runs them, on the bed from pair `begin` on (so that a
+// run need not start on a whole vector): the implicit scheme's spring pass, three sweeps and its
+// finish; the explicit scheme's plain pass, two fused passes and its finish. Returns what the
+// sweeps and the finishing passes summed.
+struct PassResults {
+  double largest[3];
+  FinishSums implicit_sums, explicit_sums;
+};
+PassResults both_schemes(Bed& implicit_bed, Bed& explicit_bed, const KernelSet& kernels, std::size_t begin) {
+  const ContactLawTable t = laws();
+  PassResults r{};
+  const std::size_t n = implicit_bed.pairs.size();
+  const std::vector<Velocity> start = implicit_bed.grains.vel;
+  PairView v = PairView::of(implicit_bed.pairs, implicit_bed.grains, t, kDt, true);
+  kernels.spring_pairs(v, begin, n);
+  for (double& largest : r.largest) largest = kernels.sweep_pairs(v, begin, n);
+  kernels.finish_pairs(v, begin, n, r.implicit_sums, implicit_bed.grains.vel.data(), start.data());
+  for (int step = 0; step < 3; ++step) {
+    const std::vector<Velocity> step_start = explicit_bed.grains.vel;
+    PairView e = PairView::of(explicit_bed.pairs, explicit_bed.grains, t, kDt, false, step_start.data());
+    if (step == 0) {
+      kernels.explicit_pairs(e, begin, n);
+    } else {
+      kernels.explicit_pairs_fused(e, begin, n, r.explicit_sums);
+    }
+  }
+  PairView e = PairView::of(explicit_bed.pairs, explicit_bed.grains, t, kDt, false);
+  kernels.finish_pairs(e, begin, n, r.explicit_sums, explicit_bed.grains.vel.data(), nullptr);
+  return r;
+}
+
+TEST(PairKernels, EveryVectorPassGivesTheScalarBits) {
+  if (vector_isas().empty()) GTEST_SKIP() << "no AVX2 on this processor";
+  for (VectorIsa isa : vector_isas()) {
+    for (std::size_t begin : {std::size_t{0}, std::size_t{1}}) {
+      SCOPED_TRACE(std::string(name_of(isa)) + " from pair " + std::to_string(begin));
+      Bed si = make_bed(), se = make_bed(), vi = make_bed(), ve = make_bed();
+      const PassResults s = both_schemes(si, se, kernel_set(VectorIsa::scalar), begin);
+      const PassResults v = both_schemes(vi, ve, kernel_set(isa), begin);
+      expect_same_bed(si, vi);
+      expect_same_bed(se, ve);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(s.largest[k], v.largest[k]);
+      EXPECT_GT(s.largest[0], 0.0);
+      EXPECT_EQ(0, std::memcmp(&s.implicit_sums, &v.implicit_sums, sizeof(FinishSums)));
+      EXPECT_EQ(0, std::memcmp(&s.explicit_sums, &v.explicit_sums, sizeof(FinishSums)));
+      EXPECT_GT(s.explicit_sums.total().dissipated(), 0.0);
+      std::size_t touching = 0;
+      for (std::uint8_t a : se.pairs.active) touching += a;
+      EXPECT_GT(touching, 8u);
+    }
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "paper_constants.hpp"
 #include "engine/pair_kernels.hpp"
+#include "vector_isas.hpp"
 #include "scene/generators.hpp"
 
 namespace shearbox::test {
@@ -273,48 +274,59 @@ World mixed_bed(Scheme scheme = Scheme::implicit_dashpots) {
   return World(std::move(g), std::move(walls), laws, s);
 }
 
+// A world on the kernels of `isa`.
+World mixed_bed_on(VectorIsa isa, Scheme scheme = Scheme::implicit_dashpots) {
+  World w = mixed_bed(scheme);
+  IntegratorSettings s = w.settings().integrator;
+  s.vector_kernel = isa != VectorIsa::scalar;
+  s.widest_kernels = isa;
+  w.set_integrator(s);
+  return w;
+}
+
 TEST(Determinism, VectorSweepKernelGivesTheScalarLoopsBits) {
-  if (!avx512_available()) GTEST_SKIP() << "this processor has no AVX-512: only the scalar loop runs here";
-  World vector = mixed_bed(), scalar = mixed_bed();
-  IntegratorSettings off = scalar.settings().integrator;
-  off.vector_kernel = false;
-  scalar.set_integrator(off);
-  std::size_t sliding = 0;
-  for (int block = 0; block < 6; ++block) {
-    vector.run(100);
-    scalar.run(100);
-    for (std::uint8_t s : vector.pairs().sliding) sliding += s;
+  if (vector_isas().empty()) GTEST_SKIP() << "this processor has no AVX2: only the scalar loop runs here";
+  for (VectorIsa isa : vector_isas()) {
+    SCOPED_TRACE(name_of(isa));
+    World vector = mixed_bed_on(isa), scalar = mixed_bed_on(VectorIsa::scalar);
+    std::size_t sliding = 0;
+    for (int block = 0; block < 6; ++block) {
+      vector.run(100);
+      scalar.run(100);
+      for (std::uint8_t s : vector.pairs().sliding) sliding += s;
+    }
+    EXPECT_GT(sliding, 0u);  // the Coulomb branch was taken
+    EXPECT_GT(vector.solver_stats().sweeps, 2 * vector.solver_stats().steps);
+    const Grains &a = vector.grains(), &b = scalar.grains();
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
+    EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
+    EXPECT_EQ(vector.solver_stats().sweeps, scalar.solver_stats().sweeps);
+    EXPECT_TRUE(same_ledger(vector.ledger(), scalar.ledger()));
   }
-  EXPECT_GT(sliding, 0u);  // the Coulomb branch was taken
-  EXPECT_GT(vector.solver_stats().sweeps, 2 * vector.solver_stats().steps);
-  const Grains &a = vector.grains(), &b = scalar.grains();
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
-  EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
-  EXPECT_EQ(vector.solver_stats().sweeps, scalar.solver_stats().sweeps);
-  EXPECT_TRUE(same_ledger(vector.ledger(), scalar.ledger()));
 }
 
 TEST(Determinism, ExplicitVectorKernelGivesTheScalarLoopsBits) {
-  if (!avx512_available()) GTEST_SKIP() << "this processor has no AVX-512: only the scalar loop runs here";
-  World vector = mixed_bed(Scheme::explicit_euler), scalar = mixed_bed(Scheme::explicit_euler);
-  IntegratorSettings off = scalar.settings().integrator;
-  off.vector_kernel = false;
-  scalar.set_integrator(off);
-  std::size_t sliding = 0, touching = 0;
-  for (int block = 0; block < 6; ++block) {
-    vector.run(2500);
-    scalar.run(2500);
-    for (std::uint8_t s : vector.pairs().sliding) sliding += s;
-    for (std::uint8_t a : vector.pairs().active) touching += a;
+  if (vector_isas().empty()) GTEST_SKIP() << "this processor has no AVX2: only the scalar loop runs here";
+  for (VectorIsa isa : vector_isas()) {
+    SCOPED_TRACE(name_of(isa));
+    World vector = mixed_bed_on(isa, Scheme::explicit_euler);
+    World scalar = mixed_bed_on(VectorIsa::scalar, Scheme::explicit_euler);
+    std::size_t sliding = 0, touching = 0;
+    for (int block = 0; block < 6; ++block) {
+      vector.run(2500);
+      scalar.run(2500);
+      for (std::uint8_t s : vector.pairs().sliding) sliding += s;
+      for (std::uint8_t a : vector.pairs().active) touching += a;
+    }
+    EXPECT_GT(sliding, 0u);  // the Coulomb branch was taken
+    EXPECT_GT(touching, 6000u);
+    const Grains &a = vector.grains(), &b = scalar.grains();
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
+    EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
+    EXPECT_TRUE(same_ledger(vector.ledger(), scalar.ledger()));
   }
-  EXPECT_GT(sliding, 0u);  // the Coulomb branch was taken
-  EXPECT_GT(touching, 6000u);
-  const Grains &a = vector.grains(), &b = scalar.grains();
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
-  EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
-  EXPECT_TRUE(same_ledger(vector.ledger(), scalar.ledger()));
 }
 
 // World::run folds each step's finishing pass into the next step's contact pass (explicit
