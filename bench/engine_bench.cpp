@@ -6,6 +6,8 @@
 //   BM_NeighborBuild  one rebuild of the Verlet list (cell grid, candidates, history, colouring);
 //   BM_Integrator     one implicit step (geometry, springs, Gauss-Seidel sweeps to the default
 //                     tolerance, finish, drift), the step every run takes.
+// The step benchmarks run once for each kind of kernel the processor has (second argument, its
+// name in the label: 0 scalar, 1 AVX2, 2 AVX-512), so that one run compares them on one machine.
 // Items per second are particle-steps (or particle-rebuilds) per second.
 //   build/bench/bench/engine_bench [--benchmark_filter=...] [--benchmark_min_time=0.5s]
 // SHEARBOX_BENCH_GRAINS=300 limits the beds to that many grains (the ctest smoke test).
@@ -58,6 +60,23 @@ World make_bed(std::size_t n, Scheme scheme) {
   return w;
 }
 
+// The kernels of the benchmark's second argument.
+void use_kernels(World& w, benchmark::State& state) {
+  const auto isa = VectorIsa(state.range(1));
+  IntegratorSettings s = w.settings().integrator;
+  s.vector_kernel = isa != VectorIsa::scalar;
+  s.widest_kernels = isa;
+  w.set_integrator(s);
+  state.SetLabel(name_of(isa));
+}
+
+// Each bed size with each kind of kernel this processor runs.
+void sizes_and_kernels(benchmark::internal::Benchmark* b) {
+  for (std::int64_t n : {3000, 30000})
+    for (VectorIsa isa : {VectorIsa::scalar, VectorIsa::avx2, VectorIsa::avx512})
+      if (available(isa)) b->Args({n, std::int64_t(isa)});
+}
+
 std::size_t grains_arg(benchmark::State& state) {
   std::size_t n = std::size_t(state.range(0));
   if (const char* cap = std::getenv("SHEARBOX_BENCH_GRAINS")) n = std::min<std::size_t>(n, std::strtoull(cap, nullptr, 10));
@@ -66,6 +85,7 @@ std::size_t grains_arg(benchmark::State& state) {
 
 void BM_ContactForces(benchmark::State& state) {
   World w = make_bed(grains_arg(state), Scheme::explicit_euler);
+  use_kernels(w, state);
   for (auto _ : state) {
     w.step();
     benchmark::DoNotOptimize(std::as_const(w).grains().vel.data());
@@ -90,6 +110,7 @@ void BM_NeighborBuild(benchmark::State& state) {
 
 void BM_Integrator(benchmark::State& state) {
   World w = make_bed(grains_arg(state), Scheme::implicit_dashpots);
+  use_kernels(w, state);
   const std::uint64_t sweeps0 = w.solver_stats().sweeps, steps0 = w.solver_stats().steps;
   for (auto _ : state) {
     w.step();
@@ -102,8 +123,8 @@ void BM_Integrator(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_ContactForces)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ContactForces)->Apply(sizes_and_kernels)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighborBuild)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Integrator)->Arg(3000)->Arg(30000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Integrator)->Apply(sizes_and_kernels)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
