@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <exception>
 
 #include "engine/contact_solve.hpp"
@@ -56,7 +57,8 @@ World::World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings set
       settings_(settings),
       neighbors_(settings.neighbor) {}
 
-bool World::threaded() const { return pairs_.size() >= kPairsParallel && omp_get_max_threads() > 1; }
+bool World::team_possible() const { return pairs_.size() >= kPairsParallel && omp_get_max_threads() > 1; }
+bool World::threaded() const { return team_possible() && (two_threads_ || !settings_.adapt_threads); }
 
 const KernelSet& World::kernels() const {
   const IntegratorSettings& s = settings_.integrator;
@@ -137,13 +139,54 @@ bool World::rebuild_due() const {
          (moves_measured_ ? neighbors_.stale_after(grains_.size(), move2, walls_) : neighbors_.stale(grains_, walls_));
 }
 
+namespace {
+// The processor time of the whole program, all threads, s.
+double processor_seconds() { return double(std::clock()) / double(CLOCKS_PER_SEC); }
+
+// While the steps run on one thread (choose_threads()), so does the rebuild: its parallel loops
+// would wait for the other core just as the steps' meetings do (in.shear2d under a build: 47 s
+// with the steps alone and the rebuilds on two threads, 21 s with everything on one).
+class OneThreadWhile {
+ public:
+  explicit OneThreadWhile(bool alone) : threads_(omp_get_max_threads()), alone_(alone && threads_ > 1) {
+    if (alone_) omp_set_num_threads(1);
+  }
+  ~OneThreadWhile() {
+    if (alone_) omp_set_num_threads(threads_);
+  }
+  OneThreadWhile(const OneThreadWhile&) = delete;
+  OneThreadWhile& operator=(const OneThreadWhile&) = delete;
+
+ private:
+  int threads_;
+  bool alone_;
+};
+}  // namespace
+
 void World::rebuild_lists() {
+  choose_threads();
+  const OneThreadWhile alone(settings_.adapt_threads && !two_threads_);
   complete_step();  // the pending finish needs the list it was computed on
   neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
   // A pair's law depends only on its grains' materials: found once a list, not every step.
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));
   force_rebuild_ = false;
+  list_started_ = std::chrono::steady_clock::now();
+  list_cpu_started_ = processor_seconds();
+  list_first_step_ = step_count_;
+  list_timed_ = true;
+}
+
+// The list that ends was stepped on the threads two_threads_ chose since list_started_ (the
+// rebuild's own time, the same on either, is left out).
+void World::choose_threads() {
+  if (!settings_.adapt_threads || !list_timed_ || !team_possible()) return;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - list_started_).count();
+  const double cpu = processor_seconds() - list_cpu_started_;
+  const std::uint64_t steps = step_count_ - list_first_step_;
+  two_threads_ = choose_threads_ ? choose_threads_(two_threads_, steps, seconds)
+                                 : tuner_.next(two_threads_, steps, seconds, cpu);
 }
 
 void World::begin_step(bool complete) {

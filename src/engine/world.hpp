@@ -11,6 +11,7 @@
 //      whose impulse is equal and opposite, and is projected on Fn >= 0 and |Ft| <= mu*Fn;
 //   3. x_{n+1} = x_n + dt v_{n+1}; xi_{n+1} = xi + dt u_t(v_{n+1}).
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -24,6 +25,7 @@
 #include "engine/neighbor.hpp"
 #include "engine/pair_kernels.hpp"
 #include "engine/parallel.hpp"
+#include "engine/thread_tuner.hpp"
 #include "engine/walls.hpp"
 
 namespace shearbox {
@@ -49,6 +51,10 @@ struct WorldSettings {
   Vec2 gravity{0.0, -9.81};         // m/s^2
   IntegratorSettings integrator;
   NeighborSettings neighbor;
+  // With two threads or more available: choose one thread or two, list by list, from the
+  // processor time the steps get (ThreadTuner: on a machine whose other core is busy, one thread
+  // is faster; the same bits either way). Off: always two.
+  bool adapt_threads = true;
 };
 
 struct SolverStats {
@@ -136,6 +142,11 @@ class World {
   std::pair<std::size_t, std::size_t> region_walls(int region) const;
   std::pair<std::size_t, std::size_t> group_pairs(int group) const;
   bool threaded() const;
+  // Who picks one thread or two at each rebuild when settings().adapt_threads (a ThreadTuner
+  // unless set): given whether the list that ended ran on two, its steps and seconds, whether the
+  // next runs on two. Tests set their own to switch on chosen lists.
+  using ThreadChoice = std::function<bool(bool two, std::uint64_t steps, double seconds)>;
+  void choose_threads_with(ThreadChoice choose) { choose_threads_ = std::move(choose); }
 
   // Forces the solver is about to act with come from the current lists (candidates, and each
   // pair's contact law from its grains' materials); call after changing grains or walls by hand
@@ -148,6 +159,8 @@ class World {
   // step() in its parts: the rebuild when one is due, the bookkeeping before and after the passes.
   bool rebuild_due() const;
   void rebuild_lists();
+  bool team_possible() const;
+  void choose_threads();
   void begin_step(bool complete);
   void step_passes(bool team);
   void end_step();
@@ -202,6 +215,15 @@ class World {
   PassSignal region1_started_, joining_logged_;
   PairBarrier team_barrier_;  // the barriers of a threaded step
   std::uint64_t team_step_ = 0;
+  // One thread or two (settings_.adapt_threads): the choice for the current list, and when, at
+  // what processor time and at which step the list began stepping.
+  ThreadTuner tuner_;
+  ThreadChoice choose_threads_;
+  bool two_threads_ = true;
+  bool list_timed_ = false;
+  std::chrono::steady_clock::time_point list_started_{};
+  double list_cpu_started_ = 0.0;  // the program's processor time then, s
+  std::uint64_t list_first_step_ = 0;
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   EnergyLedger ledger_;
   SolverStats stats_;
