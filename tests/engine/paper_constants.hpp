@@ -29,6 +29,7 @@ inline WorldSettings settings(double dt, Vec2 gravity = {0.0, 0.0}) {
   s.gravity = gravity;
   s.integrator.tolerance = 1e-12;
   s.integrator.max_sweeps = 200;
+  s.adapt_threads = false;  // a test of two threads runs on two throughout
   return s;
 }
 

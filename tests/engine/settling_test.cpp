@@ -107,6 +107,12 @@ struct ThreadRun {
   EnergyLedger ledger;
 };
 
+ThreadRun result_of(World& w) {
+  ThreadRun out{std::vector<Position>(w.grains().size()), w.ledger()};
+  for (std::size_t i = 0; i < w.grains().size(); ++i) out.positions[w.grains().id[i]] = w.grains().pos[i];
+  return out;
+}
+
 ThreadRun run_threads(int threads, Scheme scheme = Scheme::implicit_dashpots) {
   omp_set_num_threads(threads);
   // Large enough that the parallel loops are taken (kParallelThreshold items). The explicit
@@ -118,9 +124,7 @@ ThreadRun run_threads(int threads, Scheme scheme = Scheme::implicit_dashpots) {
   w.run(300);
   EXPECT_GT(w.pairs().size(), 2000u);  // the contact passes are shared by two threads from 2 000 (world.cpp)
   omp_set_num_threads(omp_get_num_procs());
-  ThreadRun out{std::vector<Position>(w.grains().size()), w.ledger()};
-  for (std::size_t i = 0; i < w.grains().size(); ++i) out.positions[w.grains().id[i]] = w.grains().pos[i];
-  return out;
+  return result_of(w);
 }
 
 bool same_ledger(const EnergyLedger& a, const EnergyLedger& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -144,12 +148,13 @@ TEST(Determinism, ExplicitSchemeGivesBitIdenticalResultsOnOneAndTwoThreads) {
 // The LAMMPS peer's start (bench/lammps-peer-converged.toml): a square lattice 1.2 mm apart falls
 // onto the floor and its rows collapse, so the grains along the walls get colours of wall
 // contacts only, and the two threads fold each step's finish into the next (World::run).
-World collapsing_lattice() {
+World collapsing_lattice(bool adapt_threads = false) {
   Grains g;
   Random rng(1);
   add_lattice_grains(g, LatticeKind::square, {0.6e-3, 0.6e-3}, 1.2e-3, 50, 60, {kRadius, 0.0}, kDensity, 0, rng);
   WorldSettings s = settings(2.5e-5, {0.0, -9.81});
   s.integrator.scheme = Scheme::explicit_euler;
+  s.adapt_threads = adapt_threads;
   return World(std::move(g), box(0.06, 0.12), paper_laws(), s);
 }
 
@@ -159,13 +164,35 @@ ThreadRun run_collapsing_lattice(int threads) {
   w.run(2400);
   EXPECT_GT(w.pairs().size(), 2000u);
   omp_set_num_threads(omp_get_num_procs());
-  ThreadRun out{std::vector<Position>(w.grains().size()), w.ledger()};
-  for (std::size_t i = 0; i < w.grains().size(); ++i) out.positions[w.grains().id[i]] = w.grains().pos[i];
-  return out;
+  return result_of(w);
 }
 
 TEST(Determinism, CollapsingLatticeGivesTheSameLedgerOnOneAndTwoThreads) {
   expect_same_run(run_collapsing_lattice(1), run_collapsing_lattice(2));
+}
+
+// With adapt_threads the world picks one thread or two at each rebuild (ThreadTuner): a choice
+// that switches list by list, through run() and through step(), gives the bits of one thread.
+TEST(Determinism, ThreadsChosenListByListGiveTheBitsOfOneThread) {
+  const ThreadRun one = run_collapsing_lattice(1);
+  for (bool standing : {true, false}) {
+    omp_set_num_threads(2);
+    World w = collapsing_lattice(true);
+    std::uint64_t lists = 0, steps_on_two = 0, steps_on_one = 0;
+    w.choose_threads_with([&](bool, std::uint64_t, double) { return ++lists % 3 != 0; });  // two, two, one
+    auto count = [&](std::uint64_t) { ++(w.threaded() ? steps_on_two : steps_on_one); };
+    auto last = [](std::uint64_t k) { return k + 1 == 2400; };  // as run(2400): the last step complete
+    if (standing) {
+      w.run(2400, last, count);
+    } else {
+      for (std::uint64_t k = 0; k < 2400; ++k) w.step(last(k)), count(k);
+    }
+    omp_set_num_threads(omp_get_num_procs());
+    EXPECT_GT(lists, 30u);
+    EXPECT_GT(steps_on_two, 400u);
+    EXPECT_GT(steps_on_one, 200u);
+    expect_same_run(one, result_of(w));
+  }
 }
 
 // World::run(steps, complete, after) against step(complete(k)) then after(k), one step at a time,
