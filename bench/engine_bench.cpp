@@ -41,6 +41,7 @@ World make_bed(std::size_t n, Scheme scheme) {
   laws.set(0, 1, {30000, 7500, 8.70, 4.35, 0.5});
   laws.set(1, 1, {});
   WorldSettings s;
+  s.adapt_threads = false;  // the threads asked for, throughout
   s.dt = 1e-4;
   World w(std::move(g), std::move(walls), laws, s);
   w.run(100);  // the bed presses together: every grain in contact

@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   laws.set(0, 1, {30000, 7500, 8.70, 4.35, 0.5});
   laws.set(1, 1, {});
   WorldSettings s;
+  s.adapt_threads = false;  // the threads asked for, throughout
   s.dt = scheme == "explicit" ? 2.5e-5 : 1e-4;
   if (scheme == "explicit") s.integrator.scheme = Scheme::explicit_euler;
   World w(std::move(g), std::move(walls), laws, s);

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", opt.out, "output folder (default: results/<config name>/)");
   run->add_option("--set", opt.overrides, "override a value: section.key=value (repeatable)");
   run->add_flag("--force", opt.force, "replace the contents of a non-empty output folder");
-  run->add_option("--threads", opt.threads, "threads to use (0: all cores; results do not depend on it)");
+  run->add_option("--threads", opt.threads, "threads to use (0: all cores, one thread or two chosen as the machine allows; results do not depend on it)");
   run->add_flag("--quiet", opt.quiet, "no progress output");
   run->add_option("--seeds", opt.seeds, "run N realisations (or a comma-separated list of seeds)");
 
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   CLI::App* resume = app.add_subcommand("resume", "continue an interrupted run from DIR/checkpoint.bin (docs/checkpoints.md)");
   resume->add_option("dir", opt.out, "results folder of the interrupted run")->required();
   resume->add_flag("--previous", opt.previous, "start from the previous checkpoint, DIR/checkpoint.prev.bin");
-  resume->add_option("--threads", opt.threads, "threads to use (0: all cores; results do not depend on it)");
+  resume->add_option("--threads", opt.threads, "threads to use (0: all cores, one thread or two chosen as the machine allows; results do not depend on it)");
   resume->add_flag("--quiet", opt.quiet, "no progress output");
   resume->add_option("--stop-after-steps", opt.stop_after_steps, "")->group("");
 

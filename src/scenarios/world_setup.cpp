@@ -29,9 +29,15 @@ StabilityReport check_time_step(const Scene& scene) {
   return rep;
 }
 
+namespace {
+bool threads_fixed = false;  // set_threads() was given a count
+}  // namespace
+
 World make_world(const Scene& scene) {
   refuse_beyond_limit(scene);
-  return World(scene.grains, scene.walls, scene.laws, scene.settings);
+  WorldSettings settings = scene.settings;
+  settings.adapt_threads = !threads_fixed;
+  return World(scene.grains, scene.walls, scene.laws, settings);
 }
 
 void apply_stage(World& world, const Scene& scene, const Stage& stage) {
@@ -46,7 +52,8 @@ std::uint64_t stage_steps(const Stage& stage, double dt) {
 }
 
 void set_threads(int threads) {
-  if (threads > 0) omp_set_num_threads(threads);
+  threads_fixed = threads > 0;
+  if (threads_fixed) omp_set_num_threads(threads);
 }
 
 }  // namespace shearbox

@@ -20,7 +20,9 @@ void apply_stage(World& world, const Scene& scene, const Stage& stage);
 
 std::uint64_t stage_steps(const Stage& stage, double dt);
 
-// Uses `threads` OpenMP threads (0: all cores). Results do not depend on it.
+// Uses `threads` OpenMP threads, and worlds made after it step on all of them; 0: all cores, and
+// each world chooses one thread or two list by list, from how fast each runs here
+// (WorldSettings::adapt_threads). Results do not depend on it.
 void set_threads(int threads);
 
 }  // namespace shearbox
