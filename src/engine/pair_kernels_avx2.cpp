@@ -119,13 +119,28 @@ KERNEL Velocities4 load_velocities(const Velocity* vel, const std::uint32_t* g) 
   const Pairs4 xy = load_pairs<3>(&vel->vx, g);
   return {xy.x, xy.y, load_scattered(&vel->w, g, 3)};
 }
+// Four lanes at once when all four are written (most blocks: the pairs touching lead each colour),
+// else lane by lane through memory.
 KERNEL void store_velocities(Velocity* vel, const std::uint32_t* g, M4 m, const Velocities4& v) {
+  const V4 even = _mm256_unpacklo_pd(v.x, v.y), odd = _mm256_unpackhi_pd(v.x, v.y);  // x0 y0 x2 y2, x1 y1 x3 y3
+  const int lanes = bits(m);
+  if (lanes == 0b1111) {
+    const __m128d w01 = _mm256_castpd256_pd128(v.w), w23 = _mm256_extractf128_pd(v.w, 1);
+    _mm_storeu_pd(&vel[g[0]].vx, _mm256_castpd256_pd128(even));
+    _mm_storel_pd(&vel[g[0]].w, w01);
+    _mm_storeu_pd(&vel[g[1]].vx, _mm256_castpd256_pd128(odd));
+    _mm_storeh_pd(&vel[g[1]].w, w01);
+    _mm_storeu_pd(&vel[g[2]].vx, _mm256_extractf128_pd(even, 1));
+    _mm_storel_pd(&vel[g[2]].w, w23);
+    _mm_storeu_pd(&vel[g[3]].vx, _mm256_extractf128_pd(odd, 1));
+    _mm_storeh_pd(&vel[g[3]].w, w23);
+    return;
+  }
   alignas(32) double xy[8], w[4];
-  store(xy, _mm256_unpacklo_pd(v.x, v.y));      // x0 y0 x2 y2
-  store(xy + 4, _mm256_unpackhi_pd(v.x, v.y));  // x1 y1 x3 y3
+  store(xy, even);
+  store(xy + 4, odd);
   store(w, v.w);
   static constexpr int kAt[4] = {0, 4, 2, 6};
-  const int lanes = bits(m);
   for (unsigned k = 0; k < 4; ++k) {
     if (!(lanes >> k & 1)) continue;
     Velocity& out = vel[g[k]];
@@ -193,8 +208,10 @@ KERNEL Geometry4 pair_geometry(const PairView& p, std::size_t k, const Laws4& la
   const std::uint32_t touching = mask_bytes(g.m);
   store_bytes(p.active + k, touching);
   store_bytes(p.sliding + k, load_bytes(p.sliding + k) & touching);  // apart: no slider
-  store_masked(p.dash_n + k, apart, zero);
-  store_masked(p.dash_t + k, apart, zero);
+  if (bits(apart)) {  // a blend with memory costs three instructions even where no lane is written
+    store_masked(p.dash_n + k, apart, zero);
+    store_masked(p.dash_t + k, apart, zero);
+  }
   if (bits(g.m) == 0) return g;
   const M4 separated = compare<_CMP_GT_OQ>(d, zero);
   g.nx = blend(separated, one, div(dx, d));
@@ -329,8 +346,10 @@ KERNEL V4 finish4(const PairView& p, std::size_t k, const Laws4& law, Sums4& sum
   const V4 xi_old = load(p.xi + k);
   // Apart: the stretch's energy is lost.
   const M4 opened = but_not(compare<_CMP_NEQ_UQ>(xi_old, zero), m);
-  sums.opening = add_masked(opened, sums.opening, mul(mul(mul(half, law.ks), xi_old), xi_old));
-  store_masked(p.xi + k, opened, zero);
+  if (bits(opened)) {  // seldom: a contact opens once in its life
+    sums.opening = add_masked(opened, sums.opening, mul(mul(mul(half, law.ks), xi_old), xi_old));
+    store_masked(p.xi + k, opened, zero);
+  }
   if (bits(m) == 0) return blend(opened, xi_old, zero);
   const V4 nx = load(p.nx + k), ny = load(p.ny + k);
   const V4 arm_i = load(p.arm_i + k), arm_j = load(p.arm_j + k);
