@@ -64,10 +64,7 @@ World make_bed(std::size_t n, Scheme scheme) {
 // The kernels of the benchmark's second argument.
 void use_kernels(World& w, benchmark::State& state) {
   const auto isa = VectorIsa(state.range(1));
-  IntegratorSettings s = w.settings().integrator;
-  s.vector_kernel = isa != VectorIsa::scalar;
-  s.widest_kernels = isa;
-  w.set_integrator(s);
+  w.set_integrator(with_kernels(w.settings().integrator, isa));
   state.SetLabel(name_of(isa));
 }
 

@@ -46,6 +46,13 @@ struct IntegratorSettings {
   VectorIsa widest_kernels = VectorIsa::avx512;  // narrower only to compare the vector kernels
 };
 
+// `s` on the kernels of `isa` (scalar: the scalar loops), where the processor has them.
+inline IntegratorSettings with_kernels(IntegratorSettings s, VectorIsa isa) {
+  s.vector_kernel = isa != VectorIsa::scalar;
+  s.widest_kernels = isa;
+  return s;
+}
+
 struct WorldSettings {
   double dt = 1e-4;                 // s
   Vec2 gravity{0.0, -9.81};         // m/s^2

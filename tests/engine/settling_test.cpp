@@ -304,10 +304,7 @@ World mixed_bed(Scheme scheme = Scheme::implicit_dashpots) {
 // A world on the kernels of `isa`.
 World mixed_bed_on(VectorIsa isa, Scheme scheme = Scheme::implicit_dashpots) {
   World w = mixed_bed(scheme);
-  IntegratorSettings s = w.settings().integrator;
-  s.vector_kernel = isa != VectorIsa::scalar;
-  s.widest_kernels = isa;
-  w.set_integrator(s);
+  w.set_integrator(with_kernels(w.settings().integrator, isa));
   return w;
 }
 
