@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "engine/vector_isa.hpp"
 #include "engine/grain_kernels.hpp"
+#include "engine/vector_isa.hpp"
 
 namespace shearbox {
 

@@ -10,11 +10,11 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/vector_isa.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/contacts.hpp"
 #include "engine/energy.hpp"
 #include "engine/grains.hpp"
+#include "engine/vector_isa.hpp"
 
 namespace shearbox {
 
