@@ -157,6 +157,7 @@ ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vecto
   read_simulation(root, scene);
   read_materials(root, scene);
   auto box = root.table("shear_box");
+  if (!box) throw ConfigError(d);  // not a table ([[shear_box]], a number...): the error is in d
   out.spec = read_shear_box(*box);
   if (d.empty() && out.spec.lid.mode != LidSpec::Mode::none && out.spec.lid.scale_stiffness)
     scale_for_load(out.spec, scene);

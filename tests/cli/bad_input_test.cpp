@@ -172,6 +172,9 @@ const std::vector<BadInput> rows = {
      {"'neighbor.skin_max'", "0.0001", "0.0002"}},
     {"neighbor_rebuild_interval_zero", {}, paper, {"neighbor.rebuild_interval=0"},
      {"'neighbor.rebuild_interval'", "is 0", "1"}},
+    // Found by the fuzzer: a [[shear_box]] array instead of the [shear_box] table was read as a table.
+    {"shear_box_as_array_of_tables", {{"[[stages]]", "[[shear_box]]\nwidth = 0.05\n\n[[stages]]"}}, "", {},
+     {"{file}:", "'shear_box': must be a table ([shear_box]), got"}},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
