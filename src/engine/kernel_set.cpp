@@ -4,7 +4,6 @@ namespace shearbox {
 
 const KernelSet& kernel_set(VectorIsa isa) {
   static const KernelSet scalar{
-      VectorIsa::scalar,
       spring_pairs_scalar,
       explicit_pairs_scalar,
       [](const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums) {
@@ -15,11 +14,11 @@ const KernelSet& kernel_set(VectorIsa isa) {
          const Velocity* start_vel) { finish_pairs_scalar(p, begin, end, begin, sums, end_vel, start_vel); },
       start_grains_scalar,
       drift_grains_scalar};
-  static const KernelSet avx2{VectorIsa::avx2,        spring_pairs_avx2, explicit_pairs_avx2, explicit_pairs_fused_avx2,
-                              sweep_pairs_avx2,       finish_pairs_avx2, start_grains_avx2,   drift_grains_avx2};
-  static const KernelSet avx512{VectorIsa::avx512,      spring_pairs_avx512, explicit_pairs_avx512,
-                                explicit_pairs_fused_avx512, sweep_pairs_avx512, finish_pairs_avx512,
-                                start_grains_avx512,   drift_grains_avx512};
+  static const KernelSet avx2{spring_pairs_avx2, explicit_pairs_avx2, explicit_pairs_fused_avx2, sweep_pairs_avx2,
+                              finish_pairs_avx2,  start_grains_avx2,   drift_grains_avx2};
+  static const KernelSet avx512{spring_pairs_avx512, explicit_pairs_avx512, explicit_pairs_fused_avx512,
+                                sweep_pairs_avx512,  finish_pairs_avx512,   start_grains_avx512,
+                                drift_grains_avx512};
   switch (isa) {
     case VectorIsa::avx512: return avx512;
     case VectorIsa::avx2: return avx2;

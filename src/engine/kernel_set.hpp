@@ -11,7 +11,6 @@
 namespace shearbox {
 
 struct KernelSet {
-  VectorIsa isa;
   void (*spring_pairs)(const PairView&, std::size_t begin, std::size_t end);
   void (*explicit_pairs)(const PairView&, std::size_t begin, std::size_t end);
   // A run's energy lanes count from its own begin (see FinishSums).

@@ -2,18 +2,22 @@
 
 namespace shearbox {
 
-// __builtin_cpu_init() first: these may be asked from a static initializer (a benchmark's
-// registration), which can run before the compiler's own.
+// Each answer is found once. __builtin_cpu_init() first: the question may come from a static
+// initializer (a benchmark's registration), which can run before the compiler's own.
 bool avx512_available() {
-  __builtin_cpu_init();
-  static const bool available = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                                __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
+  static const bool available = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
+  }();
   return available;
 }
 
 bool avx2_available() {
-  __builtin_cpu_init();
-  static const bool available = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
+  static const bool available = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi2");
+  }();
   return available;
 }
 
