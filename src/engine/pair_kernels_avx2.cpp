@@ -33,7 +33,7 @@ static_assert(sizeof(ContactLaw) == 5 * sizeof(double), "laws are gathered as 5 
 namespace {
 
 // Forced inline: GCC otherwise calls the bigger helpers (pair_geometry(), finish4()) and passes
-// their vectors through memory, which cost a third of the explicit pass.
+// their vectors through memory (in.shear2d explicit: 11.1 s that way, 9.2 s inlined).
 #define KERNEL SHEARBOX_AVX2 __attribute__((always_inline)) inline
 
 using V4 = __m256d;
