@@ -60,8 +60,14 @@ KERNEL M4 compare(V4 a, V4 b) {
 }
 // m ? b : a lane by lane (the AVX-512 kernels' _mm512_mask_blend_pd(m, a, b)).
 KERNEL V4 blend(M4 m, V4 a, V4 b) { return _mm256_blendv_pd(a, b, m); }
-// The lanes of m written, the others left as they are.
-KERNEL void store_masked(double* p, M4 m, V4 x) { store(p, blend(m, load(p), x)); }
+// The lanes of m written, the others left as they are: a plain store when m holds all four (most
+// blocks: the pairs touching lead each colour), else a blend with memory.
+KERNEL void store_masked(double* p, M4 m, V4 x) {
+  if (bits(m) == 0b1111)
+    store(p, x);
+  else
+    store(p, blend(m, load(p), x));
+}
 // a + x in the lanes of m (the AVX-512 kernels' _mm512_mask_add_pd).
 KERNEL V4 add_masked(M4 m, V4 a, V4 x) { return blend(m, a, add(a, x)); }
 // std::max(a, b) is (a < b) ? b : a, which is not what vmaxpd returns for equal zeros or NaN.
@@ -346,11 +352,13 @@ KERNEL V4 finish4(const PairView& p, std::size_t k, const Laws4& law, Sums4& sum
   const V4 xi_old = load(p.xi + k);
   // Apart: the stretch's energy is lost.
   const M4 opened = but_not(compare<_CMP_NEQ_UQ>(xi_old, zero), m);
-  if (bits(opened)) {  // seldom: a contact opens once in its life
+  const V4 kept = blend(opened, xi_old, zero);  // a lane apart keeps its stretch, or 0 once opened
+  if (bits(opened))  // seldom: a contact opens once in its life
     sums.opening = add_masked(opened, sums.opening, mul(mul(mul(half, law.ks), xi_old), xi_old));
-    store_masked(p.xi + k, opened, zero);
+  if (bits(m) == 0) {
+    if (bits(opened)) store(p.xi + k, kept);
+    return kept;
   }
-  if (bits(m) == 0) return blend(opened, xi_old, zero);
   const V4 nx = load(p.nx + k), ny = load(p.ny + k);
   const V4 arm_i = load(p.arm_i + k), arm_j = load(p.arm_j + k);
   const Relative4 u_new = relative4(end_i, end_j, nx, ny, arm_i, arm_j);
@@ -372,8 +380,10 @@ KERNEL V4 finish4(const PairView& p, std::size_t k, const Laws4& law, Sums4& sum
     sums.slip = add_masked(slides, sums.slip, loss);
   }
   sums.tangential = add_masked(holds, sums.tangential, mul(mul(neg(dt), dash_t), slide));
-  store_masked(p.xi + k, m, xi);
-  return blend(m, blend(opened, xi_old, zero), xi);
+  // All four lanes: those apart get what they hold already, or 0 where they opened.
+  const V4 xi_new = blend(m, kept, xi);
+  store(p.xi + k, xi_new);
+  return xi_new;
 }
 
 // The fused pass for the four pairs from k: the last step's end velocities are this step's
