@@ -681,25 +681,4 @@ double World::potential_energy() const {
   }).e;
 }
 
-namespace {
-Vec2 point_of(const ContactSet& s, const Grains& g, std::size_t k) {
-  const Position& p = g.pos[s.first[k]];
-  return {p.x + s.arm_i[k] * s.nx[k], p.y + s.arm_i[k] * s.ny[k]};
-}
-}  // namespace
-
-Vec2 World::pair_point(std::size_t k) const { return point_of(pairs_, grains_, k); }
-Vec2 World::wall_contact_point(std::size_t k) const { return point_of(wall_contacts_, grains_, k); }
-
-namespace {
-Vec2 force_on_first(const ContactSet& set, std::size_t k) {
-  if (!set.active[k]) return {};
-  const double fn = set.fn(k), ft = set.ft(k), nx = set.nx[k], ny = set.ny[k];
-  return {-fn * nx - ft * ny, -fn * ny + ft * nx};
-}
-}  // namespace
-
-Vec2 World::pair_force(std::size_t k) const { return force_on_first(pairs_, k); }
-Vec2 World::wall_contact_force(std::size_t k) const { return force_on_first(wall_contacts_, k); }
-
 }  // namespace shearbox

@@ -245,4 +245,23 @@ class World {
   bool last_step_finite_ = true;
 };
 
+// Defined here, inline: the measurements call them for every contact at every step (the shear-box
+// probes' pass over the pairs took 9.4 % of the paper run's samples with a call a contact, 7.4 %
+// inlined).
+namespace contact_detail {
+inline Vec2 point_of(const ContactSet& s, const Grains& g, std::size_t k) {
+  const Position& p = g.pos[s.first[k]];
+  return {p.x + s.arm_i[k] * s.nx[k], p.y + s.arm_i[k] * s.ny[k]};
+}
+inline Vec2 force_on_first(const ContactSet& s, std::size_t k) {
+  if (!s.active[k]) return {};
+  const double fn = s.fn(k), ft = s.ft(k), nx = s.nx[k], ny = s.ny[k];
+  return {-fn * nx - ft * ny, -fn * ny + ft * nx};
+}
+}  // namespace contact_detail
+inline Vec2 World::pair_point(std::size_t k) const { return contact_detail::point_of(pairs_, grains_, k); }
+inline Vec2 World::wall_contact_point(std::size_t k) const { return contact_detail::point_of(wall_contacts_, grains_, k); }
+inline Vec2 World::pair_force(std::size_t k) const { return contact_detail::force_on_first(pairs_, k); }
+inline Vec2 World::wall_contact_force(std::size_t k) const { return contact_detail::force_on_first(wall_contacts_, k); }
+
 }  // namespace shearbox
