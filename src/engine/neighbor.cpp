@@ -85,6 +85,12 @@ Grid build_grid(const Grains& g, double cell) {
   return grid;
 }
 
+// The rebuild's heavier loops over the candidates fork from this many, not kParallelThreshold: the
+// other thread has nothing to do but wait for them, and at 3 000 grains (8 800 candidates) the
+// fork pays (over in.shear2d explicit's 1 108 rebuilds: applying the history 114-120 -> 68-74 ms,
+// the colouring 236-254 -> 202-218 ms).
+constexpr std::size_t kRebuildThreshold = 2048;
+
 // History of the candidates that carry any (in contact, or a stretch kept), to carry over to the
 // new list: grouped by first index (a counting sort: the pairs are stored in colour order, and a
 // reordering of the grains changes every index), each with its second index.
@@ -138,7 +144,7 @@ void apply_history(ContactSet& set, const HistoryIndex& h, std::vector<std::uint
       set.dash_t[k] = h.items[m].dash_t;
       break;
     }
-  });
+  }, kRebuildThreshold);
 }
 
 // The candidates' identities (first, second) of `set`, grain by grain in index order, each
@@ -440,7 +446,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
     for (std::uint32_t m = wall_groups[from]; m < wall_groups[to]; ++m) wall_colour[walls_by_group[m]] += by;
   };
   std::uint32_t region_colours[2] = {0, 0};
-  run_both(pairs.size() >= kParallelThreshold,
+  run_both(pairs.size() >= kRebuildThreshold,
            [&] { region_colours[0] = colour_groups(0, per_region); },
            [&] { region_colours[1] = colour_groups(per_region, joining); });
   const std::uint32_t joining_colours = colour_groups(joining, groups);
