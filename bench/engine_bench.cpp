@@ -13,48 +13,29 @@
 // SHEARBOX_BENCH_GRAINS=300 limits the beds to that many grains (the ctest smoke test).
 #include <benchmark/benchmark.h>
 
-#include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <string>
-#include <utility>
 
 #include "engine/world.hpp"
+#include "lattice_bed.hpp"
 
 using namespace shearbox;
 
 namespace {
 
-constexpr double kR = 0.5e-3, kRho = 1607.0;
-
 World make_bed(std::size_t n, Scheme scheme) {
-  const std::size_t rows = std::min<std::size_t>(60, n), cols = (n + rows - 1) / rows;
-  const double width = 2.0 * kR * double(cols) + kR;
-  Grains g;
-  for (std::size_t j = 0; j < rows; ++j)
-    for (std::size_t i = 0; i < cols && g.size() < n; ++i)
-      g.add({kR + 2.0 * kR * double(i) + (j % 2 ? kR : 0.0), kR + std::sqrt(3.0) * kR * double(j)}, {}, kR, kRho, 0);
-  Walls walls{Wall{.name = "left", .a = {0, 0}, .b = {0, 0.12}, .material = 1},
-              Wall{.name = "right", .a = {width, 0}, .b = {width, 0.12}, .material = 1},
-              Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
-  ContactLawTable laws(2);
-  laws.set(0, 0, {20000, 5000, 7.10, 3.55, 1.0});
-  laws.set(0, 1, {30000, 7500, 8.70, 4.35, 0.5});
-  laws.set(1, 1, {});
   WorldSettings s;
   s.adapt_threads = false;  // the threads asked for, throughout
   s.dt = 1e-4;
-  World w(std::move(g), std::move(walls), laws, s);
+  World w = bench::lattice_bed(n, s);
   w.run(100);  // the bed presses together: every grain in contact
   if (scheme == Scheme::explicit_euler) {
     // Same bed, explicit scheme with half of Table 1's damping (the LAMMPS peer's): the explicit
     // step is unstable at the full damping and this step.
     WorldSettings e = s;
     e.integrator.scheme = Scheme::explicit_euler;
-    ContactLawTable half(2);
-    half.set(0, 0, {20000, 5000, 3.55, 1.775, 1.0});
-    half.set(0, 1, {30000, 7500, 4.35, 2.175, 0.5});
-    half.set(1, 1, {});
-    World x(w.grains(), w.walls(), half, e);
+    World x(w.grains(), w.walls(), bench::table1_laws(0.5), e);
     x.run(2);
     return x;
   }

@@ -1,6 +1,5 @@
-// Cost per grain-step and memory per grain against the number of grains: a bed of N disks of
-// the paper (Table 1) 60 rows deep, from a hex
-// lattice of touching disks, in a box as wide as N needs (a 1 000 000-grain bed is 16.7 m wide).
+// Cost per grain-step and memory per grain against the number of grains: the bed of
+// lattice_bed.hpp (N disks of the paper, Table 1, 60 rows deep in a box as wide as N needs).
 // The bed first presses together under gravity for `warmup` steps; the next `steps` are timed.
 // The scheme is the default implicit one at the paper's step (dt = 1e-4 s), or the explicit one at
 // the converged step of the LAMMPS peer (dt = 2.5e-5 s, where it is stable with Table 1's damping).
@@ -11,7 +10,6 @@
 #include <sys/resource.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -19,6 +17,7 @@
 #include <omp.h>
 
 #include "engine/world.hpp"
+#include "lattice_bed.hpp"
 
 using namespace shearbox;
 
@@ -35,25 +34,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "scaling: scheme '%s' is neither implicit nor explicit\n", scheme.c_str());
     return 2;
   }
-  constexpr double kR = 0.5e-3, kRho = 1607.0;
-  const std::size_t rows = std::min<std::size_t>(60, n), cols = (n + rows - 1) / rows;
-  const double width = 2.0 * kR * double(cols) + kR;
-  Grains g;
-  for (std::size_t j = 0; j < rows; ++j)
-    for (std::size_t i = 0; i < cols && g.size() < n; ++i)
-      g.add({kR + 2.0 * kR * double(i) + (j % 2 ? kR : 0.0), kR + std::sqrt(3.0) * kR * double(j)}, {}, kR, kRho, 0);
-  Walls walls{Wall{.name = "left", .a = {0, 0}, .b = {0, 0.12}, .material = 1},
-              Wall{.name = "right", .a = {width, 0}, .b = {width, 0.12}, .material = 1},
-              Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
-  ContactLawTable laws(2);
-  laws.set(0, 0, {20000, 5000, 7.10, 3.55, 1.0});
-  laws.set(0, 1, {30000, 7500, 8.70, 4.35, 0.5});
-  laws.set(1, 1, {});
   WorldSettings s;
   s.adapt_threads = false;  // the threads asked for, throughout
   s.dt = scheme == "explicit" ? 2.5e-5 : 1e-4;
   if (scheme == "explicit") s.integrator.scheme = Scheme::explicit_euler;
-  World w(std::move(g), std::move(walls), laws, s);
+  World w = bench::lattice_bed(n, s);
   w.run(warmup);
   const std::uint64_t sweeps0 = w.solver_stats().sweeps, rebuilds0 = w.neighbor_list().rebuilds();
   const auto start = std::chrono::steady_clock::now();
