@@ -17,14 +17,18 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 [[ -n "$threads" ]] && export OMP_NUM_THREADS="$threads"
-# grains steps warmup: fewer timed steps for the big beds, the same warm-up (the bed presses
-# together for 100 steps before the timing starts). Each bed runs with the default implicit scheme
-# at the paper's step (1e-4 s), then with the explicit scheme at the converged step (2.5e-5 s),
-# four times as many steps for the same simulated time.
+# Every bed is timed over the same steps, so that each is measured in the same state: the lattice
+# presses together under gravity for 10 ms of simulated time, then the next 10 ms are timed. The bed
+# is still settling then (its lists last about 40 steps, and the implicit scheme's sweeps a step
+# fall as it settles), so a shorter window for the big beds, as before session 10, caught an earlier
+# and cheaper state with fewer rebuilds. Each bed runs with the default implicit scheme at the
+# paper's step (1e-4 s: 100 steps), then with the explicit scheme at the converged step (2.5e-5 s:
+# 400 steps). A million grains takes about a minute a scheme.
 for scheme in implicit explicit; do
-  for spec in "3000 1000 100" "30000 200 100" "300000 30 100" "1000000 10 100"; do
-    read -r n steps warmup <<< "$spec"
-    [[ "$scheme" == explicit ]] && steps=$((steps * 4))
+  steps=100
+  [[ "$scheme" == explicit ]] && steps=400
+  warmup=$steps
+  for n in 3000 30000 300000 1000000; do
     best=""
     for ((r = 0; r < repeat; ++r)); do
       line="$("$binary" "$n" "$steps" "$warmup" "$scheme")"
