@@ -248,6 +248,15 @@ void World::run(std::uint64_t steps) {
 // leave when a rebuild is due, the steps are done, or after() threw.
 void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
                 const std::function<void(std::uint64_t)>& after) {
+  run(steps, complete, after, {});
+}
+
+// With each_thread: after thread 0 has ended the step, both threads of the team call it (thread 1
+// as soon as the passes are done: end_step() writes nothing it may read), and meet again before
+// thread 0 runs after().
+void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
+                const std::function<void(std::uint64_t)>& after,
+                const std::function<void(int thread, bool team)>& each_thread) {
   std::uint64_t k = 0;
   std::exception_ptr error;
   while (k < steps && !error) {
@@ -256,6 +265,7 @@ void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& c
     if (!threaded()) {
       step_passes(false);
       end_step();
+      if (each_thread) each_thread(0, false);
       after(k++);
       continue;
     }
@@ -270,13 +280,26 @@ void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& c
         if (t == 0) {
           try {
             end_step();
-            after(k++);
-            leave = k == steps || rebuild_due() || !threaded();
-            if (!leave) begin_step(complete(k));
           } catch (...) {
             error = std::current_exception();
-            leave = true;
           }
+        }
+        if (each_thread) {
+          // Called even after an error: the other thread may already be inside it, waiting.
+          if (t < 2) each_thread(t, team);
+          if (team) team_barrier_.wait(t);  // both threads' parts are in
+        }
+        if (t == 0) {
+          try {
+            if (!error) {
+              after(k++);
+              leave = k == steps || rebuild_due() || !threaded();
+              if (!leave) begin_step(complete(k));
+            }
+          } catch (...) {
+            error = std::current_exception();
+          }
+          if (error) leave = true;
         }
         if (team) team_barrier_.wait(t);  // the next step is begun, or the run leaves the region
       }

@@ -86,12 +86,20 @@ class World {
   // `steps` steps, each one's finish folded into the next; complete after the last.
   void run(std::uint64_t steps);
   // `steps` steps k = 0 .. steps - 1, as step(complete(k)) each followed by after(k), the same to
-  // the bit; after() may read the world and throw (the run stops there and the exception comes out
-  // here). On two threads the steps between two neighbour rebuilds share one parallel region:
+  // the bit; after() may read the world, set the walls' velocities for the next step (a servo), and
+  // throw (the run stops there and the exception comes out here). On two threads the steps between two neighbour rebuilds share one parallel region:
   // complete() and after() run on the calling thread while the other waits at a spinning barrier,
   // instead of a fork and a join a step (two futex wakes, 3 us on this project's VMs).
   void run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
            const std::function<void(std::uint64_t)>& after);
+  // The same, with each_thread(thread, team) called after each step and before after(k): in a
+  // team by both threads at once (thread 0 and 1, team true), else once (0, false). It may only
+  // read the world and must not throw. It is for sums that each thread takes over its own part
+  // (region_grains(thread), region_walls(thread), group_pairs(thread), and on thread 0 group 2),
+  // whose data its core holds after the step; two threads meeting inside it use their own barrier.
+  void run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
+           const std::function<void(std::uint64_t)>& after,
+           const std::function<void(int thread, bool team)>& each_thread);
   // Does the pending finish, if a step left one; then everything is up to date.
   void complete_step();
   bool step_complete() const { return !pairs_pending_; }

@@ -1,13 +1,10 @@
 #include "scenarios/shear_box_probes.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
 
-#include "engine/parallel.hpp"
 #include "measure/free_surface.hpp"
 #include "measure/love_weber.hpp"
 #include "measure/porosity.hpp"
@@ -122,6 +119,81 @@ void ShearBoxProbes::begin_shear(const World& world) {
   upper_window_ = {2.0 * d, spec_.shear_plane, spec_.width - 2.0 * d, std::max(spec_.shear_plane, lowest - 2.0 * d)};
 }
 
+// The sums of the pairs, the wall contacts and the grains are taken in the engine's parts (its two
+// regions and the pairs joining them), each on the thread whose core holds that part after the
+// step, and added in part order (after_step): the same bits on one thread or two. (A scan of all
+// the grains on one thread would pull the other core's lines across every step.)
+void ShearBoxProbes::sum_part(const World& world, int thread, bool team) {
+  if (!team) {
+    parts_ = {};
+    sum_pairs(world, 0), sum_walls(world, 0), sum_pairs(world, 1), sum_walls(world, 1), sum_pairs(world, 2);
+    sum_grains(world, 0), sum_grains(world, 1);
+    return;
+  }
+  parts_[std::size_t(thread)] = {};
+  if (thread == 0) parts_[2] = {};
+  sum_pairs(world, thread);
+  sum_walls(world, thread);
+  if (thread == 0) sum_pairs(world, 2);
+  part_barrier_.wait(thread);  // every pair and wall contact has read the membership of the step's start
+  sum_grains(world, thread);
+}
+
+void ShearBoxProbes::sum_pairs(const World& world, int group) {
+  Part& p = parts_[std::size_t(group)];
+  const Grains& g = world.grains();
+  const ContactSet& pairs = world.pairs();
+  const double plane = spec_.shear_plane;
+  const auto [begin, end] = world.group_pairs(group);
+  for (std::size_t k = begin; k < end; ++k) {
+    if (!pairs.active[k]) continue;
+    // Contact forces are far from overflow: std::hypot's care for it cost a tenth of a step here.
+    const double fn = pairs.fn(k), ft = pairs.ft(k), f = std::sqrt(fn * fn + ft * ft);
+    (world.pair_point(k).y > plane ? p.sum_upper : p.sum_lower) += f;
+    // The upper bed's momentum balance: membership as the step began (the forces' step).
+    const bool up_i = upper_[g.id[pairs.first[k]]], up_j = upper_[g.id[pairs.second[k]]];
+    if (up_i != up_j) {
+      const Vec2 f_on_upper = (up_i ? 1.0 : -1.0) * world.pair_force(k);
+      p.plane += f_on_upper.x;
+      p.plane_y += f_on_upper.y;
+    }
+  }
+}
+
+// The upper bed's wall contacts, before the grains' membership is updated, as for the pairs.
+void ShearBoxProbes::sum_walls(const World& world, int region) {
+  Part& p = parts_[std::size_t(region)];
+  const Grains& g = world.grains();
+  const ContactSet& wc = world.wall_contacts();
+  const auto [begin, end] = world.region_walls(region);
+  for (std::size_t k = begin; k < end; ++k) {
+    if (!wc.active[k] || !upper_[g.id[wc.first[k]]]) continue;
+    const double fx = world.wall_contact_force(k).x;
+    const std::size_t w = wc.second[k];
+    if (w == walls_.upper_left) p.left += fx;
+    else if (w == walls_.upper_right) p.right += fx;
+    else p.lips += fx;
+  }
+}
+
+// Grains crossing the plane carry their momentum across it.
+void ShearBoxProbes::sum_grains(const World& world, int region) {
+  Part& p = parts_[std::size_t(region)];
+  const Grains& g = world.grains();
+  const double plane = spec_.shear_plane;
+  const double dt = world.dt();
+  const auto [begin, end] = world.region_grains(region);
+  for (std::size_t i = begin; i < end; ++i) {
+    p.kinetic += g.kinetic_energy(i);
+    const bool now = g.pos[i].y > plane;
+    std::uint8_t& was = upper_[g.id[i]];
+    if (now == bool(was)) continue;
+    p.flux += (now ? 1.0 : -1.0) * g.vel[i].vx / g.inverse[i].mass / dt;
+    (now ? p.crossed_up : p.crossed_down) += 1;
+    was = now;
+  }
+}
+
 void ShearBoxProbes::after_step(const World& world) {
   Interval& in = interval_;
   ++in.steps;
@@ -132,85 +204,7 @@ void ShearBoxProbes::after_step(const World& world) {
   for (std::size_t w : {walls_.upper_left, walls_.upper_right, walls_.upper_lip, walls_.lid})
     if (w != SIZE_MAX) in.upper_box_x += walls[w].force.x;
   if (walls_.lid != SIZE_MAX) in.lid_y_force += walls[walls_.lid].force.y;
-
-  const Grains& g = world.grains();
-  const ContactSet& pairs = world.pairs();
-  const double plane = spec_.shear_plane;
-  const double dt = world.dt();
-  // The sums over the pairs and grains (the kinetic energy too) are taken in the engine's parts
-  // (its two regions and the pairs joining them), each on the thread whose core holds that part
-  // after the step, and added in part order: the same bits on one thread or two. (A scan of all
-  // the grains on one thread would pull the other core's lines across every step.)
-  struct Part {
-    double sum_upper = 0.0, sum_lower = 0.0, plane = 0.0, plane_y = 0.0, flux = 0.0, kinetic = 0.0;
-    double left = 0.0, right = 0.0, lips = 0.0;  // the upper bed's wall contacts, x
-    std::int64_t crossed_up = 0, crossed_down = 0;
-  };
-  std::array<Part, 3> parts{};
-  auto pairs_of = [&](int group) {
-    Part& p = parts[std::size_t(group)];
-    const auto [begin, end] = world.group_pairs(group);
-    for (std::size_t k = begin; k < end; ++k) {
-      if (!pairs.active[k]) continue;
-      // Contact forces are far from overflow: std::hypot's care for it cost a tenth of a step here.
-      const double fn = pairs.fn(k), ft = pairs.ft(k), f = std::sqrt(fn * fn + ft * ft);
-      (world.pair_point(k).y > plane ? p.sum_upper : p.sum_lower) += f;
-      // The upper bed's momentum balance: membership as the step began (the forces' step).
-      const bool up_i = upper_[g.id[pairs.first[k]]], up_j = upper_[g.id[pairs.second[k]]];
-      if (up_i != up_j) {
-        const Vec2 f_on_upper = (up_i ? 1.0 : -1.0) * world.pair_force(k);
-        p.plane += f_on_upper.x;
-        p.plane_y += f_on_upper.y;
-      }
-    }
-  };
-  // Grains crossing the plane carry their momentum across it.
-  auto grains_of = [&](int region) {
-    Part& p = parts[std::size_t(region)];
-    const auto [begin, end] = world.region_grains(region);
-    for (std::size_t i = begin; i < end; ++i) {
-      p.kinetic += g.kinetic_energy(i);
-      const bool now = g.pos[i].y > plane;
-      std::uint8_t& was = upper_[g.id[i]];
-      if (now == bool(was)) continue;
-      p.flux += (now ? 1.0 : -1.0) * g.vel[i].vx / g.inverse[i].mass / dt;
-      (now ? p.crossed_up : p.crossed_down) += 1;
-      was = now;
-    }
-  };
-  // The upper bed's wall contacts, before the grains' membership is updated, as for the pairs.
-  const ContactSet& wc = world.wall_contacts();
-  auto walls_of = [&](int region) {
-    Part& p = parts[std::size_t(region)];
-    const auto [begin, end] = world.region_walls(region);
-    for (std::size_t k = begin; k < end; ++k) {
-      if (!wc.active[k] || !upper_[g.id[wc.first[k]]]) continue;
-      const double fx = world.wall_contact_force(k).x;
-      const std::size_t w = wc.second[k];
-      if (w == walls_.upper_left) p.left += fx;
-      else if (w == walls_.upper_right) p.right += fx;
-      else p.lips += fx;
-    }
-  };
-  PairBarrier barrier;  // spins, as the step's own barriers do (engine/parallel.hpp)
-#pragma omp parallel num_threads(2) if (world.threaded())
-  {
-    const int t = omp_get_thread_num();
-    if (omp_get_num_threads() == 1) {
-      pairs_of(0), walls_of(0), pairs_of(1), walls_of(1), pairs_of(2);
-    } else if (t < 2) {
-      pairs_of(t);
-      walls_of(t);
-      if (t == 0) pairs_of(2);
-      barrier.wait(t);
-    }
-    if (omp_get_num_threads() == 1) {
-      grains_of(0), grains_of(1);
-    } else if (t < 2) {
-      grains_of(t);
-    }
-  }
-  for (const Part& p : parts) {
+  for (const Part& p : parts_) {
     in.sum_upper += p.sum_upper;
     in.sum_lower += p.sum_lower;
     in.plane += p.plane;

@@ -1,11 +1,13 @@
 #pragma once
 // The measurements of a shear-box run (DESIGN.md section 3, names of docs/outputs.md): sums over
 // every step of a recording interval, and the state at its end, as one row of timeseries.csv.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "engine/byte_stream.hpp"
+#include "engine/parallel.hpp"
 #include "engine/world.hpp"
 #include "measure/window.hpp"
 #include "output/csv_writer.hpp"
@@ -21,6 +23,10 @@ class ShearBoxProbes {
   std::vector<std::string> columns() const;
   // Fixes the upper porosity window from the free surface at the start of shear.
   void begin_shear(const World& world);
+  // After each step, in two calls: sum_part() by each thread of the world's team (World::run's
+  // each_thread: the sums over the pairs, wall contacts and grains of that thread's part; alone,
+  // once for all of them), then after_step() on one thread, which adds the parts in order.
+  void sum_part(const World& world, int thread, bool team);
   void after_step(const World& world);
   // The row of the interval that ends now; starts the next interval.
   std::vector<CsvValue> row(const World& world, const std::string& stage, double shear_displacement);
@@ -59,7 +65,20 @@ class ShearBoxProbes {
   void sample_fast_grains(const World& world);
   double inertial_number(const World& world, double& zone_width) const;
 
+  // One part's sums of a step (the engine's regions 0 and 1 and the pairs joining them), added in
+  // part order: the same bits on one thread or two.
+  struct Part {
+    double sum_upper = 0.0, sum_lower = 0.0, plane = 0.0, plane_y = 0.0, flux = 0.0, kinetic = 0.0;
+    double left = 0.0, right = 0.0, lips = 0.0;  // the upper bed's wall contacts, x
+    std::int64_t crossed_up = 0, crossed_down = 0;
+  };
+  void sum_pairs(const World& world, int group);
+  void sum_walls(const World& world, int region);
+  void sum_grains(const World& world, int region);
+
   ShearBoxSpec spec_;
+  std::array<Part, 3> parts_{};
+  PairBarrier part_barrier_;  // spins, as the step's own barriers do (engine/parallel.hpp)
   ShearBoxWalls walls_;
   std::vector<std::string> wall_names_;
   EnergyBudget budget_;

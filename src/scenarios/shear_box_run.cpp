@@ -1,5 +1,6 @@
 #include "scenarios/shear_box_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -203,6 +204,9 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     }
   };
 
+  // The probes' sums over the pairs, wall contacts and grains, on both threads of the world's team.
+  auto sum_part = [&](int thread, bool team) { probes.sum_part(world, thread, team); };
+
   // Consolidation, and loading under the lid if there is one, recorded by time.
   const auto every_time = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_time / dt)));
   for (std::size_t s = resume ? std::size_t(first_stage) : 0; !shear_started && s < shear_index; ++s) {
@@ -213,18 +217,23 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       if (stage.name == "loading") lid.lower_onto_bed(world);
     }
     const std::uint64_t n = stage_steps(stage, dt);
-    for (std::uint64_t k = resumed_here ? first_k + 1 : 1; k <= n; ++k) {
-      if (stage.name == "loading") lid.drive(world, true);
-      const bool boundary = k % every_time == 0 || k == n;
-      // Between records nothing reads the ledger or the stretches (World::step).
-      world.step(boundary);
+    const std::uint64_t k0 = std::min(resumed_here ? first_k : 0, n);  // the stage's steps done before
+    const bool loading = stage.name == "loading";
+    // Step r of the run is the stage's step k = k0 + r + 1. Between records nothing reads the
+    // ledger or the stretches (World::step).
+    auto boundary = [&](std::uint64_t k) { return k % every_time == 0 || k == n; };
+    auto after = [&](std::uint64_t r) {
+      const std::uint64_t k = k0 + r + 1;
       guard.after_step(world);
       probes.after_step(world);
       ++step;
-      if (boundary) series.row(probes.row(world, stage.name, 0.0));
+      if (boundary(k)) series.row(probes.row(world, stage.name, 0.0));
       progress.update(stage.name, world.time(), step);
-      if (boundary) at_record(s, k, false);
-    }
+      if (boundary(k)) at_record(s, k, false);
+      if (loading && k < n) lid.drive(world, true);  // for the next step
+    };
+    if (loading && k0 < n) lid.drive(world, true);
+    world.run(n - k0, [&](std::uint64_t r) { return boundary(k0 + r + 1); }, after, sum_part);
   }
 
   // Snapshots at the listed displacements and every so often.
@@ -250,14 +259,15 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   // Shear, recorded by displacement.
   const std::uint64_t shear_steps = shear_stage ? stage_steps(*shear_stage, dt) : 0;
   const auto every_shift = std::max<std::uint64_t>(1, std::uint64_t(std::llround(spec.record_displacement / step_shift)));
-  for (std::uint64_t k = shear_started ? first_k + 1 : 1; k <= shear_steps; ++k) {
-    lid.drive(world, spec.lid.mode == LidSpec::Mode::stress);
-    const bool boundary = k % every_shift == 0 || k == shear_steps;
-    world.step(boundary || snapshot_steps.count(k) > 0);
+  const std::uint64_t k0 = std::min(shear_started ? first_k : 0, shear_steps);  // the shear's steps done before
+  const bool hold_stress = spec.lid.mode == LidSpec::Mode::stress;
+  auto boundary = [&](std::uint64_t k) { return k % every_shift == 0 || k == shear_steps; };
+  auto after = [&](std::uint64_t r) {
+    const std::uint64_t k = k0 + r + 1;
     guard.after_step(world);
     probes.after_step(world);
     ++step;
-    if (boundary) {
+    if (boundary(k)) {
       const double d = shear_displacement();
       series.row(probes.row(world, "shear", d));
       failure.add(d, probes.last_upper_sum(), world);
@@ -267,8 +277,15 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
       snapshots.write(world, spec, shear_displacement(), it->second);
     progress.update("shear", world.time(), step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
-    if (boundary) at_record(shear_index, k, true);
-  }
+    if (boundary(k)) at_record(shear_index, k, true);
+    if (k < shear_steps) lid.drive(world, hold_stress);  // for the next step
+  };
+  auto complete = [&](std::uint64_t r) {
+    const std::uint64_t k = k0 + r + 1;
+    return boundary(k) || snapshot_steps.count(k) > 0;
+  };
+  if (k0 < shear_steps) lid.drive(world, hold_stress);
+  world.run(shear_steps - k0, complete, after, sum_part);
   progress.finish();
   probes.budget().end_stage(world);
 

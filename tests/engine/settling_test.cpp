@@ -2,6 +2,7 @@
 // the packing little, and the results are deterministic whatever the number of threads.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -276,6 +277,69 @@ TEST(Determinism, RunStopsAtTheStepWhoseAfterThrows) {
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_EQ(0, std::memcmp(a.grains().pos.data(), b.grains().pos.data(), a.grains().size() * sizeof(Position)));
   EXPECT_TRUE(same_ledger(a.ledger(), b.ledger()));
+}
+
+// World::run with each_thread: on two threads both call it after every step, each on its own
+// part, before after() reads what they summed; the sums are those one thread takes over the same
+// parts in the same order, and the run keeps the bits of the run without the hook. An exception
+// from after() still stops the run (the other thread is not left waiting inside the hook).
+TEST(Determinism, RunWithEachThreadSumsThePartsOnTheirThreads) {
+  struct Stop {};
+  omp_set_num_threads(2);
+  World bed = random_bed(12000, 0.2, 0.12, 1e-4, 3);
+  bed.run(100);
+  ASSERT_TRUE(bed.threaded());
+  World plain = bed;
+  // Part p: the kinetic energy of region p's grains (p = 0, 1) and the normal forces of group p's pairs.
+  auto part_sum = [](const World& w, int p) {
+    double sum = 0.0;
+    if (p < 2) {
+      const auto [begin, end] = w.region_grains(p);
+      for (std::size_t i = begin; i < end; ++i) sum += w.grains().kinetic_energy(i);
+    }
+    const auto [begin, end] = w.group_pairs(p);
+    for (std::size_t k = begin; k < end; ++k) sum += w.pairs().fn(k);
+    return sum;
+  };
+  std::array<double, 3> parts{};
+  std::array<std::uint64_t, 2> calls_by_thread{};
+  std::uint64_t team_calls = 0, after_calls = 0, mismatches = 0;
+  auto each_thread = [&](int t, bool team) {
+    ++calls_by_thread[std::size_t(t)];  // each thread its own counter
+    if (!team) {
+      for (int p = 0; p < 3; ++p) parts[std::size_t(p)] = part_sum(bed, p);
+      return;
+    }
+    if (t == 0) ++team_calls;
+    parts[std::size_t(t)] = part_sum(bed, t);
+    if (t == 0) parts[2] = part_sum(bed, 2);
+  };
+  auto after = [&](std::uint64_t) {
+    ++after_calls;
+    for (int p = 0; p < 3; ++p) mismatches += parts[std::size_t(p)] != part_sum(bed, p);
+  };
+  const std::uint64_t steps = 300;
+  auto complete = [&](std::uint64_t k) { return k + 1 == steps; };
+  bed.run(steps, complete, after, each_thread);
+  plain.run(steps, complete, [](std::uint64_t) {});
+  EXPECT_EQ(after_calls, steps);
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(calls_by_thread[0], steps);
+  EXPECT_GT(team_calls, steps / 2);  // most steps ran in the team (the rebuilds' steps may not)
+  EXPECT_EQ(calls_by_thread[1], team_calls);
+  EXPECT_EQ(0, std::memcmp(bed.grains().pos.data(), plain.grains().pos.data(), bed.grains().size() * sizeof(Position)));
+  EXPECT_TRUE(same_ledger(bed.ledger(), plain.ledger()));
+
+  std::uint64_t calls = 0;
+  EXPECT_THROW(bed.run(
+                   100, complete,
+                   [&](std::uint64_t k) {
+                     if (++calls, k == 42) throw Stop{};
+                   },
+                   each_thread),
+               Stop);
+  EXPECT_EQ(calls, 43u);
+  omp_set_num_threads(omp_get_num_procs());
 }
 
 // Two grain materials (so that neighbouring contacts follow different laws) and a spread of
