@@ -87,9 +87,10 @@ class World {
   void run(std::uint64_t steps);
   // `steps` steps k = 0 .. steps - 1, as step(complete(k)) each followed by after(k), the same to
   // the bit; after() may read the world, set the walls' velocities for the next step (a servo), and
-  // throw (the run stops there and the exception comes out here). On two threads the steps between two neighbour rebuilds share one parallel region:
-  // complete() and after() run on the calling thread while the other waits at a spinning barrier,
-  // instead of a fork and a join a step (two futex wakes, 3 us on this project's VMs).
+  // throw (the run stops there and the exception comes out here). On two threads the steps between
+  // two neighbour rebuilds share one parallel region: complete() and after() run on the calling
+  // thread while the other waits at a spinning barrier, instead of a fork and a join a step (two
+  // futex wakes, 3 us on this project's VMs).
   void run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
            const std::function<void(std::uint64_t)>& after);
   // The same, with each_thread(thread, team) called after each step and before after(k): in a

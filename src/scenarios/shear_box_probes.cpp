@@ -140,7 +140,7 @@ void ShearBoxProbes::sum_part(const World& world, int thread, bool team) {
 }
 
 void ShearBoxProbes::sum_pairs(const World& world, int group) {
-  Part& p = parts_[std::size_t(group)];
+  Part p = parts_[std::size_t(group)];  // a local copy: the sums stay in registers
   const Grains& g = world.grains();
   const ContactSet& pairs = world.pairs();
   const double plane = spec_.shear_plane;
@@ -158,11 +158,12 @@ void ShearBoxProbes::sum_pairs(const World& world, int group) {
       p.plane_y += f_on_upper.y;
     }
   }
+  parts_[std::size_t(group)] = p;
 }
 
 // The upper bed's wall contacts, before the grains' membership is updated, as for the pairs.
 void ShearBoxProbes::sum_walls(const World& world, int region) {
-  Part& p = parts_[std::size_t(region)];
+  Part p = parts_[std::size_t(region)];  // a local copy: the sums stay in registers
   const Grains& g = world.grains();
   const ContactSet& wc = world.wall_contacts();
   const auto [begin, end] = world.region_walls(region);
@@ -174,11 +175,12 @@ void ShearBoxProbes::sum_walls(const World& world, int region) {
     else if (w == walls_.upper_right) p.right += fx;
     else p.lips += fx;
   }
+  parts_[std::size_t(region)] = p;
 }
 
 // Grains crossing the plane carry their momentum across it.
 void ShearBoxProbes::sum_grains(const World& world, int region) {
-  Part& p = parts_[std::size_t(region)];
+  Part p = parts_[std::size_t(region)];  // a local copy: the sums stay in registers
   const Grains& g = world.grains();
   const double plane = spec_.shear_plane;
   const double dt = world.dt();
@@ -192,6 +194,7 @@ void ShearBoxProbes::sum_grains(const World& world, int region) {
     (now ? p.crossed_up : p.crossed_down) += 1;
     was = now;
   }
+  parts_[std::size_t(region)] = p;
 }
 
 void ShearBoxProbes::after_step(const World& world) {

@@ -66,8 +66,9 @@ class ShearBoxProbes {
   double inertial_number(const World& world, double& zone_width) const;
 
   // One part's sums of a step (the engine's regions 0 and 1 and the pairs joining them), added in
-  // part order: the same bits on one thread or two.
-  struct Part {
+  // part order: the same bits on one thread or two. A cache line to itself: two threads write
+  // their own parts at once.
+  struct alignas(64) Part {
     double sum_upper = 0.0, sum_lower = 0.0, plane = 0.0, plane_y = 0.0, flux = 0.0, kinetic = 0.0;
     double left = 0.0, right = 0.0, lips = 0.0;  // the upper bed's wall contacts, x
     std::int64_t crossed_up = 0, crossed_down = 0;
