@@ -21,8 +21,8 @@ inline ContactLawTable table1_laws(double damping = 1.0) {
   return laws;
 }
 
-// The bed as placed (not yet pressed together), on the given settings.
-inline World lattice_bed(std::size_t n, const WorldSettings& settings, double damping = 1.0) {
+// The bed as placed (not yet pressed together), on the given settings, with Table 1.
+inline World lattice_bed(std::size_t n, const WorldSettings& settings) {
   constexpr double kR = 0.5e-3, kRho = 1607.0;
   const std::size_t rows = std::min<std::size_t>(60, n), cols = (n + rows - 1) / rows;
   const double width = 2.0 * kR * double(cols) + kR;
@@ -33,7 +33,7 @@ inline World lattice_bed(std::size_t n, const WorldSettings& settings, double da
   Walls walls{Wall{.name = "left", .a = {0, 0}, .b = {0, 0.12}, .material = 1},
               Wall{.name = "right", .a = {width, 0}, .b = {width, 0.12}, .material = 1},
               Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
-  return World(std::move(g), std::move(walls), table1_laws(damping), settings);
+  return World(std::move(g), std::move(walls), table1_laws(), settings);
 }
 
 }  // namespace shearbox::bench
