@@ -4,7 +4,10 @@
 # other on this machine, LAMMPS and shearbox on in.shear2d / bench/lammps-peer.toml and on
 # in.shear2d-converged / bench/lammps-peer-converged.toml (shearbox with its default scheme and
 # with LAMMPS's own, explicit, scheme), and prints for each the two whole-process wall times, the
-# particle-steps per second and the ratio LAMMPS / shearbox.
+# particle-steps per second and the ratio LAMMPS / shearbox. Then the paper's experiment
+# (configs/paper.toml) timed the same way, beside LAMMPS's in.shear2d, which has the same grains,
+# time step and steps (3 000 disks, 1e-4 s, 50 000 steps) but not the paper's box or recordings;
+# the particle-steps per second its summary.json gives (by the run's own clock) follow.
 #
 #   bench/lammps_compare.sh [--repeat N] [--shearbox BINARY] [--threads T]
 #
@@ -83,4 +86,15 @@ for pair in "in.shear2d:lammps-peer:50000" "in.shear2d-converged:lammps-peer-con
     ratio=$(echo "$t_lmp / $t_sb" | bc -l)
     printf "%-22s %-9s %8d %12.2f %12.2f %14.3g %14.3g %8.2f\n" "$scene" "$scheme" "$steps" "$t_lmp" "$t_sb" "$ps_lmp" "$ps_sb" "$ratio"
   done
+  [[ "$input" == in.shear2d ]] && t_lmp_shear2d="$t_lmp"
 done
+
+# The paper run: its own box, walls and recordings (everything of Figs 3-9), default scheme.
+steps=50000
+t_sb=$(best_time "$shearbox" run "$root/configs/paper.toml" --out "$work/paper" --force --quiet --threads "$threads")
+ps_sb=$(echo "$grains * $steps / $t_sb" | bc -l)
+ps_lmp=$(echo "$grains * $steps / $t_lmp_shear2d" | bc -l)
+ratio=$(echo "$t_lmp_shear2d / $t_sb" | bc -l)
+printf "%-22s %-9s %8d %12.2f %12.2f %14.3g %14.3g %8.2f\n" "paper (vs in.shear2d)" implicit "$steps" "$t_lmp_shear2d" "$t_sb" "$ps_lmp" "$ps_sb" "$ratio"
+summary_rate=$(grep -o '"particle_steps_per_second": *[0-9.e+]*' "$work/paper/summary.json" | grep -o '[0-9.e+]*$')
+printf "paper run's summary.json: %.3g particle-steps/s (by the run's own clock, from its first step)\n" "$summary_rate"
