@@ -24,17 +24,22 @@ done
 # and cheaper state with fewer rebuilds. Each bed runs with the default implicit scheme at the
 # paper's step (1e-4 s: 100 steps), then with the explicit scheme at the converged step (2.5e-5 s:
 # 400 steps). A million grains takes about a minute a scheme.
+# The repeats go round the table rather than bed by bed, so that each bed's best run is picked from
+# over the whole table's time: the host's speed drifts over minutes (docs/performance.md, session
+# 11), and a ratio of two beds timed in different spells of it says nothing about the program.
+sizes=(3000 30000 300000 1000000)
 for scheme in implicit explicit; do
   steps=100
   [[ "$scheme" == explicit ]] && steps=400
   warmup=$steps
-  for n in 3000 30000 300000 1000000; do
-    best=""
-    for ((r = 0; r < repeat; ++r)); do
+  declare -A best=() best_line=()
+  for ((r = 0; r < repeat; ++r)); do
+    for n in "${sizes[@]}"; do
       line="$("$binary" "$n" "$steps" "$warmup" "$scheme")"
       ns="$(sed -E 's/.*ns_per_grain_step=([0-9.]+).*/\1/' <<< "$line")"
-      if [[ -z "$best" ]] || (( $(echo "$ns < $best" | bc -l) )); then best="$ns"; best_line="$line"; fi
+      if [[ -z "${best[$n]:-}" ]] || (( $(echo "$ns < ${best[$n]}" | bc -l) )); then best[$n]="$ns"; best_line[$n]="$line"; fi
     done
-    echo "$best_line"
   done
+  for n in "${sizes[@]}"; do echo "${best_line[$n]}"; done
+  unset best best_line
 done
