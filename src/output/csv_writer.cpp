@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 namespace shearbox {
@@ -24,7 +25,7 @@ namespace {
 bool plain(std::string_view s) { return s.find_first_of(",\"\n\r") == std::string_view::npos; }
 
 std::string show(const CsvValue& v) {
-  if (const double* d = std::get_if<double>(&v)) return fmt::format("{:.17g}", *d);
+  if (const double* d = std::get_if<double>(&v)) return fmt::format("{}", *d);
   if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return fmt::format("{}", *i);
   return fmt::format("'{}'", std::get<std::string>(v));
 }
@@ -60,9 +61,12 @@ std::string format_csv_row(std::span<const CsvValue> values, std::span<const std
       if (!std::isfinite(*d))
         throw std::runtime_error(
             fmt::format("{}: column '{}': value {} is not finite", file, columns[c], *d));
-      fmt::format_to(std::back_inserter(line), "{:.17g}", *d);
+      // fmt's default: the fewest digits that read back as the same double, exact as 17 digits
+      // are and, with the format compiled, written in a quarter of their time (docs/performance.md
+      // item 39).
+      fmt::format_to(std::back_inserter(line), FMT_COMPILE("{}"), *d);
     } else if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) {
-      fmt::format_to(std::back_inserter(line), "{}", *i);
+      fmt::format_to(std::back_inserter(line), FMT_COMPILE("{}"), *i);
     } else {
       const std::string& s = std::get<std::string>(v);
       if (!plain(s))

@@ -1,6 +1,6 @@
 #pragma once
-// CSV files of docs/outputs.md: one header line, comma separators, doubles at 17 significant
-// digits (they read back bit-identical), and never a NaN or infinity: a value that cannot be
+// CSV files of docs/outputs.md: one header line, comma separators, doubles in the fewest digits
+// that read back bit-identical, and never a NaN or infinity: a value that cannot be
 // written is an error at the moment it is produced, not a silent hole found in the report.
 #include <cstdint>
 #include <filesystem>

@@ -58,7 +58,7 @@ void PvdCollection::write(const std::vector<Entry>& entries) const {
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
   for (const Entry& e : entries)
-    fmt::format_to(std::back_inserter(text), "    <DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>\n",
+    fmt::format_to(std::back_inserter(text), "    <DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n",
                    e.time_s, xml_escape(e.file));
   text += "  </Collection>\n</VTKFile>\n";
   write_file_atomically(path_, text);

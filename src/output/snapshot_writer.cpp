@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "output/atomic_file.hpp"
@@ -62,13 +63,17 @@ class VtpText {
       if (!std::isfinite(values[k]))
         throw std::runtime_error(fmt::format("{}: array '{}': value {} at {} is not finite", file_,
                                              name, values[k], k / std::size_t(components)));
-      fmt::format_to(out(), "{}{:.17g}", k ? " " : "", values[k]);
+      if (k) text_ += ' ';
+      fmt::format_to(out(), FMT_COMPILE("{}"), values[k]);  // the shortest exact digits, as the CSVs
     }
     end_array();
   }
   void integers(std::string_view name, const std::vector<std::int64_t>& values) {
     begin_array("Int64", name, 1);
-    for (std::size_t k = 0; k < values.size(); ++k) fmt::format_to(out(), "{}{}", k ? " " : "", values[k]);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if (k) text_ += ' ';
+      fmt::format_to(out(), FMT_COMPILE("{}"), values[k]);
+    }
     end_array();
   }
   const std::string& text() const { return text_; }

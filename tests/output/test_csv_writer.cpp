@@ -55,6 +55,18 @@ TEST(CsvWriter, RoundTripIsBitIdentical) {
   }
 }
 
+// The fewest digits that read back as the same double, not 17 always (docs/outputs.md): the
+// files stay short and say 0.1 where 17 digits say 0.10000000000000001.
+TEST(CsvWriter, DoublesAreWrittenInTheirShortestExactForm) {
+  TempDir dir;
+  const auto path = dir / "s.csv";
+  {
+    CsvWriter csv(path, {"a_m", "b_m", "c_m", "d_m", "e_m"});
+    csv.row({0.1, 1.0 / 3.0, 2.0, 1e-5, 0.1 + 0.2});
+  }
+  EXPECT_EQ(read_text(path), "a_m,b_m,c_m,d_m,e_m\n0.1,0.3333333333333333,2,1e-05,0.30000000000000004\n");
+}
+
 // What a killed run leaves is what is on disk after each row() returns.
 TEST(CsvWriter, EachRowIsOnDiskWhenRowReturns) {
   TempDir dir;
