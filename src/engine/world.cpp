@@ -167,6 +167,9 @@ void World::rebuild_lists() {
   choose_threads();
   const OneThreadWhile alone(settings_.adapt_threads && !two_threads_);
   complete_step();  // the pending finish needs the list it was computed on
+  // The kept dashpot forces belong to the old list: given back before the rebuild's own peak.
+  dash_before_n_ = {}, dash_before_t_ = {};
+  dash_before_kept_ = false;
   neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
   // A pair's law depends only on its grains' materials: found once a list, not every step.
   for (std::size_t k = 0; k < pairs_.size(); ++k)
@@ -204,6 +207,17 @@ void World::begin_step(bool complete) {
   if (threaded()) {
     step_largest_.assign(4, 0.0);
     ++team_step_;
+  }
+  const IntegratorSettings& integ = settings_.integrator;
+  keep_dash_before_ = integ.scheme == Scheme::implicit_dashpots && integ.warm_start && integ.extrapolate_warm_start;
+  extrapolate_now_ = keep_dash_before_ && dash_before_kept_ && dash_before_step_ + 1 == step_count_ &&
+                     dash_before_list_ == neighbors_.rebuilds() && dash_before_n_.size() == pairs_.size();
+  dash_before_kept_ = keep_dash_before_;
+  if (keep_dash_before_) {
+    dash_before_n_.resize(pairs_.size());
+    dash_before_t_.resize(pairs_.size());
+    dash_before_step_ = step_count_;
+    dash_before_list_ = neighbors_.rebuilds();
   }
 }
 
@@ -447,6 +461,11 @@ double World::drop_duplicate_wall_ends(std::size_t from, std::size_t m) {
 // The implicit scheme's first pass: pair geometry at x_n, computed here colour by colour, and the
 // explicit springs (with the warm-started dashpot forces) of every contact: v* = v_n + dt M^-1 (F_spring + F_gravity).
 void World::apply_springs(bool team) {
+  if (keep_dash_before_) {  // each thread its own groups, before its spring pass visits them
+    const int t = team ? omp_get_thread_num() : 0;
+    if (!team || t == 0) extrapolate_dashpots(0), extrapolate_dashpots(2);
+    if (!team || t == 1) extrapolate_dashpots(1);
+  }
   const double dt = settings_.dt;
   Grains& g = grains_;
   const PairView view = PairView::of(pairs_, grains_, laws_, dt, settings_.integrator.warm_start);
@@ -465,6 +484,31 @@ void World::apply_springs(bool team) {
     return 0.0;
   };
   in_colour_order(pair_run, wall_visit, team);
+}
+
+// The warm start of group g's pairs extrapolated from the last two steps, d + (d - d_before): in
+// a bed that moves steadily the dashpot forces change little from one step to the next, and
+// mostly as they did in the step before, so the sweeps start nearer their solution (the paper
+// run: 5.72 sweeps a step instead of 6.64, docs/integrator.md). Only the starting guess moves:
+// the sweeps still run to the same tolerance and project onto the same limits. Keeps d for the
+// next step. A pair that opened has d = 0 and an old d_before: its guess is wrong for one step,
+// which the sweeps correct.
+void World::extrapolate_dashpots(int group) {
+  const auto [begin, end] = group_pairs(group);
+  double* dash_n = pairs_.dash_n.data();
+  double* dash_t = pairs_.dash_t.data();
+  double* before_n = dash_before_n_.data();
+  double* before_t = dash_before_t_.data();
+  const bool extrapolate = extrapolate_now_;
+  for (std::size_t k = begin; k < end; ++k) {
+    const double n = dash_n[k], t = dash_t[k];
+    if (extrapolate) {
+      dash_n[k] = n + (n - before_n[k]);
+      dash_t[k] = t + (t - before_t[k]);
+    }
+    before_n[k] = n;
+    before_t[k] = t;
+  }
 }
 
 // The sweeps; ends with every thread past the last one.

@@ -40,6 +40,8 @@ struct IntegratorSettings {
   int max_sweeps = 50;       // Gauss-Seidel sweeps per step at most
   double tolerance = 1e-6;   // m/s: stop when no sweep changes a contact's velocity by more
   bool warm_start = true;    // start each step from the last step's dashpot forces
+  bool extrapolate_warm_start = true;  // ... extrapolated from the last two steps' (grain pairs;
+                                       // fewer sweeps to the same tolerance: docs/integrator.md)
   bool vector_kernel = true; // visit eight pairs at a time where the processor has AVX-512, four
                              // where it has AVX2 (the same bits as the scalar loop; off only to
                              // compare the two)
@@ -184,6 +186,7 @@ class World {
   void wall_geometry(int region);
   double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);
   void apply_springs(bool team);
+  void extrapolate_dashpots(int group);
   void solve_dashpots_implicit(bool team);
   void apply_forces_explicit(bool team, bool log_joining);
   void add_logged_impulses(int region);
@@ -241,6 +244,15 @@ class World {
   double list_cpu_started_ = 0.0;  // the program's processor time then, s
   std::uint64_t list_first_step_ = 0;
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
+  // The extrapolated warm start (IntegratorSettings::extrapolate_warm_start): each pair's dashpot
+  // forces as the step before the last left them, kept by the spring pass of the last step
+  // (dash_before_step_) on its list (dash_before_list_: neighbour rebuilds then). Usable only by
+  // the step right after, on the same list; a rebuild gives the arrays back.
+  std::vector<double> dash_before_n_, dash_before_t_;
+  std::uint64_t dash_before_step_ = 0, dash_before_list_ = 0;
+  bool dash_before_kept_ = false;  // the arrays hold what dash_before_step_'s spring pass left
+  bool keep_dash_before_ = false;  // this step's spring pass keeps them (set by begin_step)
+  bool extrapolate_now_ = false;   // ... and extrapolates from them first
   EnergyLedger ledger_;
   SolverStats stats_;
   double time_ = 0.0;

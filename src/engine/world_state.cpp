@@ -105,6 +105,13 @@ void WorldStateAccess::save(ByteWriter& out, const World& w) {
   out.put(w.time_);
   out.put(w.step_count_);
   out.put(w.force_rebuild_);
+  // The extrapolated warm start's memory of the step before, so that a resumed run's next step
+  // starts its sweeps where the uninterrupted run's would.
+  out.put_vector(w.dash_before_n_);
+  out.put_vector(w.dash_before_t_);
+  out.put(w.dash_before_step_);
+  out.put(w.dash_before_list_);
+  out.put(w.dash_before_kept_);
 }
 
 void WorldStateAccess::load(ByteReader& in, World& w) {
@@ -156,6 +163,13 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   w.step_count_ = in.get<std::uint64_t>();
   w.force_rebuild_ = in.get_bool();
   w.moves_measured_ = false;
+  w.dash_before_n_ = in.get_vector<double>();
+  w.dash_before_t_ = in.get_vector<double>();
+  w.dash_before_step_ = in.get<std::uint64_t>();
+  w.dash_before_list_ = in.get<std::uint64_t>();
+  w.dash_before_kept_ = in.get_bool();
+  if (w.dash_before_t_.size() != w.dash_before_n_.size())
+    throw std::runtime_error("checkpoint: the kept dashpot forces' arrays differ in length");
 }
 
 void save_world_state(ByteWriter& out, const World& world) {

@@ -12,7 +12,7 @@
 namespace shearbox {
 
 // 2: contact sets as structure of arrays, pairs in colour order; 3: the regions' split is kept
-inline constexpr std::uint32_t kCheckpointVersion = 4;
+inline constexpr std::uint32_t kCheckpointVersion = 5;
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, of another version or
 // of another run. The program turns it into exit code 2 (nothing was run).

@@ -102,6 +102,7 @@ void read_simulation(ConfigTable& root, Scene& scene) {
     s.max_sweeps = int(integ->integer("max_sweeps", s.max_sweeps, Range::between(1, 100000)));
     s.tolerance = integ->number("tolerance", s.tolerance, Range::positive());
     s.warm_start = integ->boolean("warm_start", s.warm_start);
+    s.extrapolate_warm_start = integ->boolean("extrapolate_warm_start", s.extrapolate_warm_start);
     s.vector_kernel = integ->boolean("vector_kernel", s.vector_kernel);
     scene.run_beyond_stability_limit = integ->text("stability_limit", "refuse", {"refuse", "warn"}) == "warn";
     integ->finish();
