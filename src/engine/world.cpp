@@ -1,5 +1,6 @@
 #include "engine/world.hpp"
 
+#include <emmintrin.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -168,7 +169,8 @@ void World::rebuild_lists() {
   const OneThreadWhile alone(settings_.adapt_threads && !two_threads_);
   complete_step();  // the pending finish needs the list it was computed on
   // The kept dashpot forces belong to the old list: given back before the rebuild's own peak.
-  dash_before_n_ = {}, dash_before_t_ = {};
+  std::vector<float>().swap(dash_before_n_);
+  std::vector<float>().swap(dash_before_t_);
   dash_before_kept_ = false;
   neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
   // A pair's law depends only on its grains' materials: found once a list, not every step.
@@ -486,28 +488,49 @@ void World::apply_springs(bool team) {
   in_colour_order(pair_run, wall_visit, team);
 }
 
-// The warm start of group g's pairs extrapolated from the last two steps, d + (d - d_before): in
-// a bed that moves steadily the dashpot forces change little from one step to the next, and
-// mostly as they did in the step before, so the sweeps start nearer their solution (the paper
-// run: 5.72 sweeps a step instead of 6.64, docs/integrator.md). Only the starting guess moves:
-// the sweeps still run to the same tolerance and project onto the same limits. Keeps d for the
-// next step. A pair that opened has d = 0 and an old d_before: its guess is wrong for one step,
-// which the sweeps correct.
+// The warm start of group g's pairs extrapolated from the last two steps: d + (d - d_before)
+// where the last step changed d by less than half of it, d elsewhere. In a bed that moves
+// steadily the dashpot forces change little from one step to the next, and mostly as they did in
+// the step before, so the sweeps start nearer their solution; where a force jumped (an impact, a
+// contact opening or closing, a slider taking hold) the jump does not go on, and extrapolating it
+// costs sweeps (docs/integrator.md). Only the starting guess moves: the sweeps still run to the
+// same tolerance and project onto the same limits. Keeps d for the next step.
 void World::extrapolate_dashpots(int group) {
   const auto [begin, end] = group_pairs(group);
   double* dash_n = pairs_.dash_n.data();
   double* dash_t = pairs_.dash_t.data();
-  double* before_n = dash_before_n_.data();
-  double* before_t = dash_before_t_.data();
-  const bool extrapolate = extrapolate_now_;
-  for (std::size_t k = begin; k < end; ++k) {
-    const double n = dash_n[k], t = dash_t[k];
-    if (extrapolate) {
-      dash_n[k] = n + (n - before_n[k]);
-      dash_t[k] = t + (t - before_t[k]);
+  float* before_n = dash_before_n_.data();
+  float* before_t = dash_before_t_.data();
+  std::size_t k = begin;
+  if (extrapolate_now_) {
+    // Without branches, two pairs at a time (SSE2, which every x86-64 processor has): the choice
+    // differs from pair to pair, and as a branch its mispredictions cost more than the rest of
+    // the loop (4 % of the paper run). The same bits as the scalar loop below.
+    const __m128d sign = _mm_set1_pd(-0.0), half = _mm_set1_pd(0.5);
+    auto guess = [&](__m128d d, __m128d before) {
+      const __m128d change = _mm_sub_pd(d, before);
+      const __m128d smooth = _mm_cmplt_pd(_mm_andnot_pd(sign, change), _mm_mul_pd(half, _mm_andnot_pd(sign, d)));
+      return _mm_or_pd(_mm_and_pd(smooth, _mm_add_pd(d, change)), _mm_andnot_pd(smooth, d));
+    };
+    auto load2 = [](const float* f) { return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(f)))); };
+    auto store2 = [](float* f, __m128d d) { _mm_storel_epi64(reinterpret_cast<__m128i*>(f), _mm_castps_si128(_mm_cvtpd_ps(d))); };
+    for (; k + 2 <= end; k += 2) {
+      const __m128d n = _mm_loadu_pd(dash_n + k), t = _mm_loadu_pd(dash_t + k);
+      _mm_storeu_pd(dash_n + k, guess(n, load2(before_n + k)));
+      _mm_storeu_pd(dash_t + k, guess(t, load2(before_t + k)));
+      store2(before_n + k, n);
+      store2(before_t + k, t);
     }
-    before_n[k] = n;
-    before_t[k] = t;
+  }
+  for (; k < end; ++k) {
+    const double n = dash_n[k], t = dash_t[k];
+    if (extrapolate_now_) {
+      const double change_n = n - double(before_n[k]), change_t = t - double(before_t[k]);
+      dash_n[k] = std::abs(change_n) < 0.5 * std::abs(n) ? n + change_n : n;
+      dash_t[k] = std::abs(change_t) < 0.5 * std::abs(t) ? t + change_t : t;
+    }
+    before_n[k] = float(n);
+    before_t[k] = float(t);
   }
 }
 

@@ -248,7 +248,7 @@ class World {
   // forces as the step before the last left them, kept by the spring pass of the last step
   // (dash_before_step_) on its list (dash_before_list_: neighbour rebuilds then). Usable only by
   // the step right after, on the same list; a rebuild gives the arrays back.
-  std::vector<double> dash_before_n_, dash_before_t_;
+  std::vector<float> dash_before_n_, dash_before_t_;  // a guess's memory: single precision will do
   std::uint64_t dash_before_step_ = 0, dash_before_list_ = 0;
   bool dash_before_kept_ = false;  // the arrays hold what dash_before_step_'s spring pass left
   bool keep_dash_before_ = false;  // this step's spring pass keeps them (set by begin_step)

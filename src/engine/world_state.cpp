@@ -163,8 +163,8 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   w.step_count_ = in.get<std::uint64_t>();
   w.force_rebuild_ = in.get_bool();
   w.moves_measured_ = false;
-  w.dash_before_n_ = in.get_vector<double>();
-  w.dash_before_t_ = in.get_vector<double>();
+  w.dash_before_n_ = in.get_vector<float>();
+  w.dash_before_t_ = in.get_vector<float>();
   w.dash_before_step_ = in.get<std::uint64_t>();
   w.dash_before_list_ = in.get<std::uint64_t>();
   w.dash_before_kept_ = in.get_bool();

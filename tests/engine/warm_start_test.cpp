@@ -74,7 +74,7 @@ TEST(ExtrapolatedWarmStart, FewerSweepsFromTheSameStates) {
   }
   RecordProperty("sweeps_a_step_extrapolated", std::to_string(double(extrapolated) / steps));
   RecordProperty("sweeps_a_step_plain", std::to_string(double(plain) / steps));
-  // Measured: 0.71 of the plain start's sweeps on this bed (2.59 against 3.65 a step).
+  // Measured: 0.77 of the plain start's sweeps on this bed (2.57 against 3.35 a step).
   EXPECT_LT(double(extrapolated), 0.95 * double(plain)) << extrapolated << " sweeps against " << plain;
 }
 
