@@ -512,8 +512,12 @@ void World::extrapolate_dashpots(int group) {
       const __m128d smooth = _mm_cmplt_pd(_mm_andnot_pd(sign, change), _mm_mul_pd(half, _mm_andnot_pd(sign, d)));
       return _mm_or_pd(_mm_and_pd(smooth, _mm_add_pd(d, change)), _mm_andnot_pd(smooth, d));
     };
-    auto load2 = [](const float* f) { return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(f)))); };
-    auto store2 = [](float* f, __m128d d) { _mm_storel_epi64(reinterpret_cast<__m128i*>(f), _mm_castps_si128(_mm_cvtpd_ps(d))); };
+    auto load2 = [](const float* f) {
+      return _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(f))));
+    };
+    auto store2 = [](float* f, __m128d d) {
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(f), _mm_castps_si128(_mm_cvtpd_ps(d)));
+    };
     for (; k + 2 <= end; k += 2) {
       const __m128d n = _mm_loadu_pd(dash_n + k), t = _mm_loadu_pd(dash_t + k);
       _mm_storeu_pd(dash_n + k, guess(n, load2(before_n + k)));
