@@ -40,8 +40,9 @@ struct IntegratorSettings {
   int max_sweeps = 50;       // Gauss-Seidel sweeps per step at most
   double tolerance = 1e-6;   // m/s: stop when no sweep changes a contact's velocity by more
   bool warm_start = true;    // start each step from the last step's dashpot forces
-  bool extrapolate_warm_start = true;  // ... extrapolated from the last two steps' (grain pairs;
-                                       // fewer sweeps to the same tolerance: docs/integrator.md)
+  bool extrapolate_warm_start = true;  // ... extrapolated from the last two steps' where they
+                                       // change smoothly (grain pairs; fewer sweeps to the same
+                                       // tolerance: docs/integrator.md)
   bool vector_kernel = true; // visit eight pairs at a time where the processor has AVX-512, four
                              // where it has AVX2 (the same bits as the scalar loop; off only to
                              // compare the two)
