@@ -171,7 +171,7 @@ void World::rebuild_lists() {
   // The kept dashpot forces belong to the old list: given back before the rebuild's own peak.
   std::vector<float>().swap(dash_before_n_);
   std::vector<float>().swap(dash_before_t_);
-  dash_before_kept_ = false;
+  dash_before_step_ = kNoStep;
   neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
   // A pair's law depends only on its grains' materials: found once a list, not every step.
   for (std::size_t k = 0; k < pairs_.size(); ++k)
@@ -212,14 +212,11 @@ void World::begin_step(bool complete) {
   }
   const IntegratorSettings& integ = settings_.integrator;
   keep_dash_before_ = integ.scheme == Scheme::implicit_dashpots && integ.warm_start && integ.extrapolate_warm_start;
-  extrapolate_now_ = keep_dash_before_ && dash_before_kept_ && dash_before_step_ + 1 == step_count_ &&
-                     dash_before_list_ == neighbors_.rebuilds() && dash_before_n_.size() == pairs_.size();
-  dash_before_kept_ = keep_dash_before_;
+  extrapolate_now_ = keep_dash_before_ && dash_before_step_ != kNoStep && dash_before_step_ + 1 == step_count_;
   if (keep_dash_before_) {
     dash_before_n_.resize(pairs_.size());
     dash_before_t_.resize(pairs_.size());
     dash_before_step_ = step_count_;
-    dash_before_list_ = neighbors_.rebuilds();
   }
 }
 

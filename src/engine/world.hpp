@@ -246,12 +246,12 @@ class World {
   std::uint64_t list_first_step_ = 0;
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   // The extrapolated warm start (IntegratorSettings::extrapolate_warm_start): each pair's dashpot
-  // forces as the step before the last left them, kept by the spring pass of the last step
-  // (dash_before_step_) on its list (dash_before_list_: neighbour rebuilds then). Usable only by
-  // the step right after, on the same list; a rebuild gives the arrays back.
+  // forces as the step before the last left them, kept by the spring pass of step
+  // dash_before_step_ (kNoStep when none has kept them on this list: a rebuild gives them back).
+  // Usable only by the step right after.
+  static constexpr std::uint64_t kNoStep = ~std::uint64_t(0);
   std::vector<float> dash_before_n_, dash_before_t_;  // a guess's memory: single precision will do
-  std::uint64_t dash_before_step_ = 0, dash_before_list_ = 0;
-  bool dash_before_kept_ = false;  // the arrays hold what dash_before_step_'s spring pass left
+  std::uint64_t dash_before_step_ = kNoStep;
   bool keep_dash_before_ = false;  // this step's spring pass keeps them (set by begin_step)
   bool extrapolate_now_ = false;   // ... and extrapolates from them first
   EnergyLedger ledger_;

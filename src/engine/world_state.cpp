@@ -110,8 +110,6 @@ void WorldStateAccess::save(ByteWriter& out, const World& w) {
   out.put_vector(w.dash_before_n_);
   out.put_vector(w.dash_before_t_);
   out.put(w.dash_before_step_);
-  out.put(w.dash_before_list_);
-  out.put(w.dash_before_kept_);
 }
 
 void WorldStateAccess::load(ByteReader& in, World& w) {
@@ -166,10 +164,9 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   w.dash_before_n_ = in.get_vector<float>();
   w.dash_before_t_ = in.get_vector<float>();
   w.dash_before_step_ = in.get<std::uint64_t>();
-  w.dash_before_list_ = in.get<std::uint64_t>();
-  w.dash_before_kept_ = in.get_bool();
-  if (w.dash_before_t_.size() != w.dash_before_n_.size())
-    throw std::runtime_error("checkpoint: the kept dashpot forces' arrays differ in length");
+  if (w.dash_before_t_.size() != w.dash_before_n_.size() ||
+      (w.dash_before_step_ != World::kNoStep && w.dash_before_n_.size() != w.pairs_.size()))
+    throw std::runtime_error("checkpoint: the kept dashpot forces' arrays differ in length from the pairs'");
 }
 
 void save_world_state(ByteWriter& out, const World& world) {
