@@ -19,3 +19,8 @@ set_tests_properties(bench_scaling_smoke PROPERTIES TIMEOUT 300 LABELS bench)
 add_test(NAME bench_threads_identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:shearbox>)
 set_tests_properties(bench_threads_identical PROPERTIES TIMEOUT 600 LABELS bench)
+# The count behind docs/performance.md's bound on single precision: fails if a kernel is missing.
+add_test(NAME bench_instruction_mix
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/instruction_mix.py $<TARGET_FILE:shearbox_engine>
+                 explicit_pairs_fused_avx2 sweep_pairs_avx2)
+set_tests_properties(bench_instruction_mix PROPERTIES TIMEOUT 120 LABELS bench)
