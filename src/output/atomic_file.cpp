@@ -30,7 +30,7 @@ std::filesystem::path temporary_for(const std::filesystem::path& path) {
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+void write_file_atomically(const std::filesystem::path& path, std::string_view content, Durability durability) {
   const std::filesystem::path tmp = temporary_for(path);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) fail(path, fmt::format("cannot create '{}'", tmp.string()), errno);
@@ -49,8 +49,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     }
     done += static_cast<std::size_t>(n);
   }
-  // Without the fsync a crash after the rename could leave an empty file under the new name.
-  if (::fsync(fd) != 0) abandon("fsync failed", errno);
+  // Without the fsync a power cut after the rename could leave an empty file under the new name.
+  if (durability == Durability::durable && ::fsync(fd) != 0) abandon("fsync failed", errno);
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(tmp.c_str());
@@ -61,6 +61,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     ::unlink(tmp.c_str());
     fail(path, "rename failed", error);
   }
+  if (durability != Durability::durable) return;
   // Makes the rename itself durable; a failure here cannot undo it, so it is not an error.
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
   const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -68,6 +69,17 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     ::fsync(dir);
     ::close(dir);
   }
+}
+
+void sync_file_system(const std::filesystem::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail(folder, "cannot open the folder to sync it", errno);
+  if (::syncfs(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    fail(folder, "syncfs failed", error);
+  }
+  ::close(fd);
 }
 
 }  // namespace shearbox

@@ -67,6 +67,10 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& dir) { return
 std::filesystem::path previous_checkpoint_path(const std::filesystem::path& dir) { return dir / "checkpoint.prev.bin"; }
 
 void write_checkpoint(const std::filesystem::path& dir, std::string_view payload) {
+  // The rows and snapshots the checkpoint counts were written without an fsync each
+  // (Durability::whole): they reach the disk first, so that a checkpoint that survives a power
+  // cut never counts files that did not.
+  sync_file_system(dir);
   const std::filesystem::path current = checkpoint_path(dir);
   if (std::filesystem::exists(current)) {
     const std::string bytes = slurp(current);

@@ -61,7 +61,7 @@ void PvdCollection::write(const std::vector<Entry>& entries) const {
     fmt::format_to(std::back_inserter(text), "    <DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n",
                    e.time_s, xml_escape(e.file));
   text += "  </Collection>\n</VTKFile>\n";
-  write_file_atomically(path_, text);
+  write_file_atomically(path_, text, Durability::whole);
 }
 
 }  // namespace shearbox

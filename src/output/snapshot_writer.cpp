@@ -105,7 +105,7 @@ void write_grains_csv(const World& world, const std::filesystem::path& path) {
     csv.row({std::int64_t{g.id[i]}, g.pos[i].x, g.pos[i].y, g.vel[i].vx, g.vel[i].vy, g.vel[i].w,
              g.radius[i], std::int64_t{g.tag[i]}});
   }
-  write_file_atomically(path, csv.text());
+  write_file_atomically(path, csv.text(), Durability::whole);
 }
 
 void write_contacts_csv(const World& world, const std::filesystem::path& path) {
@@ -126,13 +126,13 @@ void write_contacts_csv(const World& world, const std::filesystem::path& path) {
     csv.row({std::string("wall"), std::int64_t{g.id[walls.first[k]]}, std::int64_t{walls.second[k]},
              p.x, p.y, walls.nx[k], walls.ny[k], walls.fn(k), walls.ft(k), f.x, f.y});
   }
-  write_file_atomically(path, csv.text());
+  write_file_atomically(path, csv.text(), Durability::whole);
 }
 
 void write_surface_csv(const SurfaceProfile& surface, const std::filesystem::path& path) {
   CsvText csv(path, {"x_m", "surface_y_m"});
   for (const auto& [x, y] : surface) csv.row({x, y});
-  write_file_atomically(path, csv.text());
+  write_file_atomically(path, csv.text(), Durability::whole);
 }
 
 void write_grains_vtp(const World& world, const std::filesystem::path& path) {
@@ -169,7 +169,7 @@ void write_grains_vtp(const World& world, const std::filesystem::path& path) {
   vtp.integers("offsets", offsets);
   vtp.end_section("Verts");
   vtp.close();
-  write_file_atomically(path, vtp.text());
+  write_file_atomically(path, vtp.text(), Durability::whole);
 }
 
 void write_contacts_vtp(const World& world, const std::filesystem::path& path) {
@@ -208,7 +208,7 @@ void write_contacts_vtp(const World& world, const std::filesystem::path& path) {
   vtp.integers("offsets", offsets);
   vtp.end_section("Lines");
   vtp.close();
-  write_file_atomically(path, vtp.text());
+  write_file_atomically(path, vtp.text(), Durability::whole);
 }
 
 void write_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths) {

@@ -22,12 +22,15 @@ std::size_t files_in(const std::filesystem::path& folder) {
   return n;
 }
 
-TEST(AtomicFile, WritesAndReplaces) {
+// Both durabilities promise the same to a reader: the old content or the new, never a part.
+class AtomicFileAs : public ::testing::TestWithParam<Durability> {};
+
+TEST_P(AtomicFileAs, WritesAndReplaces) {
   TempDir dir;
   const auto target = dir / "a.txt";
-  write_file_atomically(target, "first\n");
+  write_file_atomically(target, "first\n", GetParam());
   EXPECT_EQ(read_text(target), "first\n");
-  write_file_atomically(target, "second, longer\n");
+  write_file_atomically(target, "second, longer\n", GetParam());
   EXPECT_EQ(read_text(target), "second, longer\n");
   EXPECT_EQ(files_in(dir.path()), 1u) << "the temporary file must be gone";
 }
@@ -49,10 +52,10 @@ TEST(AtomicFile, ErrorNamesPathAndOsError) {
 
 // A write that fails half way (the file-size limit applies to root too) must leave the old
 // content in place and no temporary behind.
-TEST(AtomicFile, FailedWriteLeavesOldFileIntact) {
+TEST_P(AtomicFileAs, FailedWriteLeavesOldFileIntact) {
   TempDir dir;
   const auto target = dir / "keep.csv";
-  write_file_atomically(target, "old content\n");
+  write_file_atomically(target, "old content\n", GetParam());
 
   rlimit saved{};
   ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
@@ -62,7 +65,7 @@ TEST(AtomicFile, FailedWriteLeavesOldFileIntact) {
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string error;
   try {
-    write_file_atomically(target, std::string(100000, 'x'));
+    write_file_atomically(target, std::string(100000, 'x'), GetParam());
   } catch (const std::runtime_error& e) {
     error = e.what();
   }
@@ -72,6 +75,27 @@ TEST(AtomicFile, FailedWriteLeavesOldFileIntact) {
   EXPECT_NE(error.find(target.string()), std::string::npos) << "no error, or no path in: " << error;
   EXPECT_EQ(read_text(target), "old content\n");
   EXPECT_EQ(files_in(dir.path()), 1u) << "the temporary file must be removed";
+}
+
+std::string durability_name(const ::testing::TestParamInfo<Durability>& row) {
+  return row.param == Durability::durable ? "durable" : "whole";
+}
+INSTANTIATE_TEST_SUITE_P(Durabilities, AtomicFileAs, ::testing::Values(Durability::durable, Durability::whole),
+                         durability_name);
+
+TEST(SyncFileSystem, SyncsAFolderAndNamesOneItCannotOpen) {
+  TempDir dir;
+  write_file_atomically(dir / "a.csv", "x\n", Durability::whole);
+  EXPECT_NO_THROW(sync_file_system(dir.path()));
+  const auto missing = dir / "no such folder";
+  try {
+    sync_file_system(missing);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(missing.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("No such file"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
