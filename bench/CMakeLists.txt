@@ -24,3 +24,8 @@ add_test(NAME bench_instruction_mix
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/instruction_mix.py $<TARGET_FILE:shearbox_engine>
                  explicit_pairs_fused_avx2 sweep_pairs_avx2)
 set_tests_properties(bench_instruction_mix PROPERTIES TIMEOUT 120 LABELS bench)
+# The software prefetches of the passes over long lists, which no result depends on: fails if the
+# compiler has dropped them.
+add_test(NAME bench_kernels_prefetch
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/prefetch_check.py $<TARGET_FILE:shearbox_engine>)
+set_tests_properties(bench_kernels_prefetch PROPERTIES TIMEOUT 120 LABELS bench)

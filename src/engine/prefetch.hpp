@@ -15,8 +15,13 @@ namespace shearbox {
 inline constexpr std::size_t kPrefetchAhead = 128;
 // The address is found in integers: near the end of a run it may lie past the array (a prefetch
 // never faults), where pointer arithmetic would be undefined.
+// Forced inline: GCC finds a function that only prefetches free of side effects, and where it
+// does not inline it, it drops the call. The AVX-512 passes, which call prefetch_lines() straight
+// from the pass, prefetched nothing from session 8 (when these helpers lost the AVX-512 target
+// attribute) to session 15; bench/prefetch_check.py now fails if that happens again
+// (docs/performance.md, item 42).
 template <class T>
-inline void prefetch_line(const T* array, std::size_t k) {
+__attribute__((always_inline)) inline void prefetch_line(const T* array, std::size_t k) {
   constexpr std::size_t per_line = 64 / sizeof(T);
   const std::size_t f = k + kPrefetchAhead;
   if (f % per_line >= 8) return;
@@ -24,7 +29,7 @@ inline void prefetch_line(const T* array, std::size_t k) {
   _mm_prefetch(reinterpret_cast<const char*>(at), _MM_HINT_T0);
 }
 template <class... T>
-inline void prefetch_lines(std::size_t k, const T*... arrays) {
+__attribute__((always_inline)) inline void prefetch_lines(std::size_t k, const T*... arrays) {
   (prefetch_line(arrays, k), ...);
 }
 
