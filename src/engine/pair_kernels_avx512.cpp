@@ -149,13 +149,16 @@ SHEARBOX_AVX512 inline void add_impulse(Velocities8& i, Velocities8& j, __m512d 
 namespace {
 
 // pair_geometry() of pair_kernels.cpp for eight pairs, given their laws and stretches: marks them
-// active or apart, and for those touching (mask m) stores their frame and springs.
+// active or apart, and for those touching (mask m) stores their frame and springs. Forced inline,
+// as finish8() and explicit8() are: where GCC calls it instead, its vectors go through memory (a
+// copy of the fused loop that called it made in.shear2d explicit 16 % slower).
 struct Geometry8 {
   __mmask8 m;
   __m512d nx, ny, arm_i, arm_j, spring_n, spring_t;
   Inertia8 q;
 };
-SHEARBOX_AVX512 inline Geometry8 pair_geometry(const PairView& p, std::size_t k, const Laws8& law, __m512d xi) {
+SHEARBOX_AVX512 __attribute__((always_inline)) inline Geometry8 pair_geometry(const PairView& p, std::size_t k,
+                                                                             const Laws8& law, __m512d xi) {
   const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), half = _mm512_set1_pd(0.5);
   Geometry8 g{};
   const __m256i gi = load_u32(p.i + k), gj = load_u32(p.j + k);
@@ -313,8 +316,11 @@ SHEARBOX_AVX512 inline void store_sums(FinishSums& s, const Sums8& v) {
 
 // finish_pair() of pair_kernels.cpp for the eight pairs from k, given their laws and end
 // velocities (both sides); returns their new stretches.
-SHEARBOX_AVX512 inline __m512d finish8(const PairView& p, std::size_t k, const Laws8& law, Sums8& sums,
-                                       const Velocities8& end_i, const Velocities8& end_j, const Velocity* start_vel) {
+SHEARBOX_AVX512 __attribute__((always_inline)) inline __m512d finish8(const PairView& p, std::size_t k,
+                                                                       const Laws8& law, Sums8& sums,
+                                                                       const Velocities8& end_i,
+                                                                       const Velocities8& end_j,
+                                                                       const Velocity* start_vel) {
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), half = _mm512_set1_pd(0.5);
   const __mmask8 m = load_mask(p.active + k), sliding = load_mask(p.sliding + k);
   const __m512d xi_old = _mm512_loadu_pd(p.xi + k);
