@@ -65,21 +65,30 @@ def functions_of(library: Path) -> dict:
     return functions
 
 
-def main(argv: list) -> int:
+def compiled_functions(tool: str, argv: list, wanted: list):
+    """The instructions of each function of `wanted` that the library (argv[1], or the release
+    build's) holds, and the exit status: 1 when the library or a function is missing (said on
+    stderr), else 0."""
     library = Path(argv[1]) if len(argv) > 1 else Path(__file__).resolve().parent.parent / "build/release/libshearbox_engine.a"
-    wanted = argv[2:] or DEFAULT_FUNCTIONS
     if not library.is_file():
-        print(f"instruction_mix: no library at {library}: build it first (make build)", file=sys.stderr)
-        return 1
+        print(f"{tool}: no library at {library}: build it first (make build)", file=sys.stderr)
+        return {}, 1
     functions = functions_of(library)
-    status = 0
+    found, status = {}, 0
     for name in wanted:
         matches = [f for f in functions if re.search(rf"\b{re.escape(name)}\(", f)]
-        if not matches:
-            print(f"instruction_mix: no function {name} in {library}", file=sys.stderr)
+        if matches:
+            found[name] = functions[matches[0]]
+        else:
+            print(f"{tool}: no function {name} in {library}", file=sys.stderr)
             status = 1
-            continue
-        counts = Counter(kind_of(m, o) for m, o in functions[matches[0]])
+    return found, status
+
+
+def main(argv: list) -> int:
+    found, status = compiled_functions("instruction_mix", argv, argv[2:] or DEFAULT_FUNCTIONS)
+    for name, instructions in found.items():
+        counts = Counter(kind_of(m, o) for m, o in instructions)
         total = sum(counts.values())
         print(f"{name}: {total} instructions")
         for k, label in enumerate(KINDS):

@@ -13,29 +13,17 @@ library, and every pass named below must hold a prefetch instruction.
 LIBRARY defaults to build/release/libshearbox_engine.a. Exits 1 when a pass is missing or holds no
 prefetch.
 """
-import re
 import sys
-from pathlib import Path
 
-from instruction_mix import functions_of
+from instruction_mix import compiled_functions
 
 PASSES = [f"{name}_{isa}" for isa in ("avx2", "avx512") for name in ("spring_pairs", "explicit_pairs_fused", "sweep_pairs")]
 
 
 def main(argv: list) -> int:
-    library = Path(argv[1]) if len(argv) > 1 else Path(__file__).resolve().parent.parent / "build/release/libshearbox_engine.a"
-    if not library.is_file():
-        print(f"prefetch_check: no library at {library}: build it first (make build)", file=sys.stderr)
-        return 1
-    functions = functions_of(library)
-    status = 0
-    for name in PASSES:
-        matches = [f for f in functions if re.search(rf"\b{re.escape(name)}\(", f)]
-        if not matches:
-            print(f"prefetch_check: no function {name} in {library}", file=sys.stderr)
-            status = 1
-            continue
-        prefetches = sum(1 for mnemonic, _ in functions[matches[0]] if mnemonic.startswith("prefetch"))
+    found, status = compiled_functions("prefetch_check", argv, PASSES)
+    for name, instructions in found.items():
+        prefetches = sum(1 for mnemonic, _ in instructions if mnemonic.startswith("prefetch"))
         print(f"{name}: {prefetches} prefetch instructions")
         if prefetches == 0:
             print(f"prefetch_check: {name} prefetches nothing (see src/engine/prefetch.hpp)", file=sys.stderr)
