@@ -17,7 +17,8 @@ import sys
 
 from instruction_mix import compiled_functions
 
-PASSES = [f"{name}_{isa}" for isa in ("avx2", "avx512") for name in ("spring_pairs", "explicit_pairs_fused", "sweep_pairs")]
+PASS_NAMES = ("spring_pairs", "explicit_pairs", "explicit_pairs_fused", "sweep_pairs", "finish_pairs")
+PASSES = [f"{name}_{isa}" for isa in ("avx2", "avx512") for name in PASS_NAMES]
 
 
 def main(argv: list) -> int:

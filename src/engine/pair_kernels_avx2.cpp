@@ -395,6 +395,11 @@ KERNEL void fused4(const PairView& p, std::size_t k, Sums4& sums) {
   explicit4(p, k, law, xi, a, b);
 }
 
+KERNEL void explicit_block(const PairView& p, std::size_t k) {
+  explicit4(p, k, laws_of(p, k), load(p.xi + k), load_velocities(p.vel_start, p.i + k),
+            load_velocities(p.vel_start, p.j + k));
+}
+
 KERNEL void finish_block(const PairView& p, std::size_t k, Sums4& sums, const Velocity* end_vel,
                                        const Velocity* start_vel) {
   finish4(p, k, laws_of(p, k), sums, load_velocities(end_vel, p.i + k), load_velocities(end_vel, p.j + k), start_vel);
@@ -457,9 +462,12 @@ SHEARBOX_AVX2 void spring_pairs_avx2(const PairView& p, std::size_t begin, std::
 
 SHEARBOX_AVX2 void explicit_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end) {
   std::size_t k = begin;
-  for (; k + 4 <= end; k += 4)
-    explicit4(p, k, laws_of(p, k), load(p.xi + k), load_velocities(p.vel_start, p.i + k),
-              load_velocities(p.vel_start, p.j + k));
+  for (; k + 8 <= end; k += 8) {
+    if (p.prefetch) prefetch_pass(p, k, p.start_approach, p.start_slide);
+    explicit_block(p, k);
+    explicit_block(p, k + 4);
+  }
+  if (k + 4 <= end) explicit_block(p, k), k += 4;
   explicit_pairs_scalar(p, k, end);
 }
 
@@ -497,6 +505,9 @@ SHEARBOX_AVX2 void finish_pairs_avx2(const PairView& p, std::size_t begin, std::
   LaneSums lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
+    if (p.prefetch)
+      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_t, p.dash_n,
+                     p.dash_t);
     finish_block(p, k, lanes.low, end_vel, start_vel);
     finish_block(p, k + 4, lanes.high, end_vel, start_vel);
   }

@@ -364,9 +364,13 @@ SHEARBOX_AVX512 __attribute__((always_inline)) inline __m512d finish8(const Pair
 
 SHEARBOX_AVX512 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
   std::size_t k = begin;
-  for (; k + 8 <= end; k += 8)
+  for (; k + 8 <= end; k += 8) {
+    if (p.prefetch)
+      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
+                     p.start_approach, p.start_slide, p.dash_n, p.dash_t);
     explicit8(p, k, laws_of(p, k), _mm512_loadu_pd(p.xi + k), load_velocities(p.vel_start, p.i + k),
               load_velocities(p.vel_start, p.j + k));
+  }
   explicit_pairs_scalar(p, k, end);
 }
 
@@ -445,8 +449,12 @@ SHEARBOX_AVX512 void finish_pairs_avx512(const PairView& p, std::size_t begin, s
                                          const Velocity* end_vel, const Velocity* start_vel) {
   Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
-  for (; k + 8 <= end; k += 8)
+  for (; k + 8 <= end; k += 8) {
+    if (p.prefetch)
+      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_t, p.dash_n,
+                     p.dash_t);
     finish8(p, k, laws_of(p, k), lanes, load_velocities(end_vel, p.i + k), load_velocities(end_vel, p.j + k), start_vel);
+  }
   store_sums(sums, lanes);
   finish_pairs_scalar(p, k, end, begin, sums, end_vel, start_vel);
 }
