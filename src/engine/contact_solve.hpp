@@ -60,12 +60,6 @@ inline ImplicitGains implicit_gains(const ContactLaw& law, double w_n, double w_
   return {1.0 / (1.0 + dt * law.eta_n * w_n), 1.0 / (1.0 + dt * law.eta_s * w_t)};
 }
 
-// The springs of a contact at overlap delta and stretch xi, and its implicit response.
-inline ContactSprings springs_at(const ContactLaw& law, double delta, double xi, double w_n, double w_t, double dt) {
-  const ImplicitGains g = implicit_gains(law, w_n, w_t, dt);
-  return {law.kn * delta, -law.ks * xi, g.gain_n, g.gain_t, w_n, w_t};
-}
-
 // The contact's dashpot forces, updated in place by a visit.
 struct DashpotForces {
   double& dash_n;

@@ -33,11 +33,9 @@ Body grain_body(Grains& g, std::uint32_t i) { return {&g.vel[i], g.inverse[i].ma
 
 // Fills the geometry and springs of contact k, found at overlap `delta` along unit normal n.
 inline void set_contact(ContactSet& s, std::size_t k, const ContactLaw& law, double nx, double ny, double delta,
-                        double arm_i, double arm_j, double w_n, double w_t, double dt) {
-  const ContactSprings springs = springs_at(law, delta, s.xi[k], w_n, w_t, dt);
+                        double arm_i, double arm_j) {
   s.nx[k] = nx, s.ny[k] = ny, s.arm_i[k] = arm_i, s.arm_j[k] = arm_j;
-  s.spring_n[k] = springs.spring_n, s.spring_t[k] = springs.spring_t;
-  s.gain_n[k] = springs.gain_n, s.gain_t[k] = springs.gain_t;
+  s.spring_n[k] = law.kn * delta, s.spring_t[k] = -law.ks * s.xi[k];
   s.active[k] = 1;
 }
 
@@ -387,6 +385,7 @@ void World::start_step(int region) {
 void World::wall_geometry(int region) {
   const double dt = settings_.dt;
   ContactSet& s = wall_contacts_;
+  const bool implicit = settings_.integrator.scheme == Scheme::implicit_dashpots;
   const auto [begin, end] = region_walls(region);
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = s.first[k];
@@ -411,11 +410,15 @@ void World::wall_geometry(int region) {
       ny = -ab.x / length(ab);
     }
     const double arm = ri - 0.5 * delta;
-    const double w_n = grains_.inverse[i].mass;
-    const double w_t = w_n + arm * arm * grains_.inverse[i].inertia;
-    set_contact(s, k, laws_.at(s.law[k]), nx, ny, delta, arm, 0.0, w_n, w_t, dt);
-    if (!settings_.integrator.warm_start || settings_.integrator.scheme != Scheme::implicit_dashpots)
-      s.dash_n[k] = s.dash_t[k] = 0.0;
+    const ContactLaw& law = laws_.at(s.law[k]);
+    set_contact(s, k, law, nx, ny, delta, arm, 0.0);
+    if (implicit) {  // the sweeps' response to the dashpots, which the explicit scheme never asks for
+      const double w_n = grains_.inverse[i].mass;
+      const double w_t = w_n + arm * arm * grains_.inverse[i].inertia;
+      const ImplicitGains gains = implicit_gains(law, w_n, w_t, dt);
+      s.gain_n[k] = gains.gain_n, s.gain_t[k] = gains.gain_t;
+    }
+    if (!settings_.integrator.warm_start || !implicit) s.dash_n[k] = s.dash_t[k] = 0.0;
     wall_at_end_[k] = q.at_end;
   }
   step_sums_[3 + std::size_t(region)].lost_at_opening += drop_duplicate_wall_ends(begin, end);
