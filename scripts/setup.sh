@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ make pkg-config          # build
-  binutils                                        # objdump, for bench/instruction_mix.py
+  binutils                                        # objdump, for bench/instruction_mix.py and prefetch_check.py
   libtomlplusplus-dev libcli11-dev libfmt-dev     # config, command line, formatting
   nlohmann-json3-dev                              # summary.json, claims.json
   libgtest-dev libgmock-dev libbenchmark-dev      # tests and benchmarks
