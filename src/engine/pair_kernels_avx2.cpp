@@ -21,7 +21,7 @@
 
 #include "engine/contact_solve.hpp"
 #include "engine/pair_kernels.hpp"
-#include "engine/prefetch.hpp"
+#include "engine/pair_prefetch.hpp"
 
 namespace shearbox {
 
@@ -245,12 +245,6 @@ KERNEL Relative4 relative4(const Velocities4& a, const Velocities4& b, V4 nx, V4
   return {add(mul(dvx, nx), mul(dvy, ny)), add(add(add(mul(neg(dvx), ny), mul(dvy, nx)), mul(a.w, arm_i)), mul(b.w, arm_j))};
 }
 
-// The prefetches of a pass over a long list, every eight candidates.
-KERNEL void prefetch_pass(const PairView& p, std::size_t k, const double* own_n, const double* own_t) {
-  prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
-                 own_n, own_t, p.dash_n, p.dash_t);
-}
-
 // spring_pairs_scalar() for the four pairs from k.
 KERNEL void springs4(const PairView& p, std::size_t k) {
   const V4 dt = set1(p.dt), zero = _mm256_setzero_pd(), one = set1(1.0);
@@ -452,7 +446,7 @@ KERNEL void sweep4(const PairView& p, std::size_t n, V4& largest) {
 SHEARBOX_AVX2 void spring_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end) {
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch) prefetch_pass(p, k, p.gain_n, p.gain_t);
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.gain_n, p.gain_t);
     springs4(p, k);
     springs4(p, k + 4);
   }
@@ -463,7 +457,7 @@ SHEARBOX_AVX2 void spring_pairs_avx2(const PairView& p, std::size_t begin, std::
 SHEARBOX_AVX2 void explicit_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end) {
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch) prefetch_pass(p, k, p.start_approach, p.start_slide);
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.start_approach, p.start_slide);
     explicit_block(p, k);
     explicit_block(p, k + 4);
   }
@@ -475,7 +469,7 @@ SHEARBOX_AVX2 void explicit_pairs_fused_avx2(const PairView& p, std::size_t begi
   LaneSums lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch) prefetch_pass(p, k, p.start_approach, p.start_slide);
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.start_approach, p.start_slide);
     fused4(p, k, lanes.low);
     fused4(p, k + 4, lanes.high);
   }
@@ -488,7 +482,7 @@ SHEARBOX_AVX2 double sweep_pairs_avx2(const PairView& p, std::size_t begin, std:
   V4 largest = _mm256_setzero_pd();
   std::size_t n = begin;
   for (; n + 8 <= end; n += 8) {
-    if (p.prefetch) prefetch_pass(p, n, p.gain_n, p.gain_t);
+    if (p.prefetch) prefetch_sweep(p, n);
     sweep4(p, n, largest);
     sweep4(p, n + 4, largest);
   }
@@ -505,9 +499,7 @@ SHEARBOX_AVX2 void finish_pairs_avx2(const PairView& p, std::size_t begin, std::
   LaneSums lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch)
-      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_t, p.dash_n,
-                     p.dash_t);
+    if (p.prefetch) prefetch_finish(p, k);
     finish_block(p, k, lanes.low, end_vel, start_vel);
     finish_block(p, k + 4, lanes.high, end_vel, start_vel);
   }

@@ -16,7 +16,7 @@
 
 #include "engine/contact_solve.hpp"
 #include "engine/pair_kernels.hpp"
-#include "engine/prefetch.hpp"
+#include "engine/pair_prefetch.hpp"
 
 namespace shearbox {
 
@@ -221,9 +221,7 @@ SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, s
   const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch)
-      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
-                     p.gain_n, p.gain_t, p.dash_n, p.dash_t);
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.gain_n, p.gain_t);
     const Laws8 law = laws_of(p, k);
     const Geometry8 g = pair_geometry(p, k, law, _mm512_loadu_pd(p.xi + k));
     const __mmask8 m = g.m;
@@ -365,9 +363,7 @@ SHEARBOX_AVX512 __attribute__((always_inline)) inline __m512d finish8(const Pair
 SHEARBOX_AVX512 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch)
-      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
-                     p.start_approach, p.start_slide, p.dash_n, p.dash_t);
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.start_approach, p.start_slide);
     explicit8(p, k, laws_of(p, k), _mm512_loadu_pd(p.xi + k), load_velocities(p.vel_start, p.i + k),
               load_velocities(p.vel_start, p.j + k));
   }
@@ -378,9 +374,7 @@ SHEARBOX_AVX512 void explicit_pairs_fused_avx512(const PairView& p, std::size_t 
   Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch)
-      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
-                     p.start_approach, p.start_slide, p.dash_n, p.dash_t);
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.start_approach, p.start_slide);
     // The last step's end velocities are this step's starting ones: read once for both halves.
     const Laws8 law = laws_of(p, k);
     const Velocities8 a = load_velocities(p.vel_start, p.i + k), b = load_velocities(p.vel_start, p.j + k);
@@ -396,9 +390,7 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
   __m512d largest = zero;
   std::size_t n = begin;
   for (; n + 8 <= end; n += 8) {
-    if (p.prefetch)
-      prefetch_lines(n, p.i, p.j, p.law, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
-                     p.gain_n, p.gain_t, p.dash_n, p.dash_t);
+    if (p.prefetch) prefetch_sweep(p, n);
     const __mmask8 m = load_mask(p.active + n);
     if (m == 0) continue;
     Velocities8 a = load_velocities(p.vel, p.i + n), b = load_velocities(p.vel, p.j + n);
@@ -450,9 +442,7 @@ SHEARBOX_AVX512 void finish_pairs_avx512(const PairView& p, std::size_t begin, s
   Sums8 lanes = load_sums(sums);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    if (p.prefetch)
-      prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_t, p.dash_n,
-                     p.dash_t);
+    if (p.prefetch) prefetch_finish(p, k);
     finish8(p, k, laws_of(p, k), lanes, load_velocities(end_vel, p.i + k), load_velocities(end_vel, p.j + k), start_vel);
   }
   store_sums(sums, lanes);
