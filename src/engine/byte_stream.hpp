@@ -26,8 +26,8 @@ class ByteWriter {
     data_.append(s);
   }
   // Vectors of plain values (no padding: doubles, integers, structs of doubles).
-  template <class T>
-  void put_vector(const std::vector<T>& v) {
+  template <class T, class Allocator>
+  void put_vector(const std::vector<T, Allocator>& v) {
     put(std::uint64_t(v.size()));
     for (const T& x : v) put(x);
   }

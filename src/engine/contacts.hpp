@@ -10,28 +10,35 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/cache_line.hpp"
+
 namespace shearbox {
 
+// A wall-contact slot that holds no candidate: World lines up the second region's wall contacts
+// on cache lines of their own with a few of them (World::line_up_wall_regions). Never active, no
+// history; a loop over the contacts that skips those not active skips them too.
+inline constexpr std::uint32_t kUnusedSlot = 0xffffffffu;
+
 struct ContactSet {
-  std::vector<std::uint32_t> first;   // grain index i
-  std::vector<std::uint32_t> second;  // grain index j (> i), or wall index for wall contacts
+  LineAlignedVector<std::uint32_t> first;        // grain index i
+  LineAlignedVector<std::uint32_t> second;       // grain index j (> i), or wall index (or kUnusedSlot) for wall contacts
   // Kept over the contact's life:
-  std::vector<double> xi;             // tangential stretch, m
-  std::vector<double> dash_n;         // normal dashpot force of the last step, N/m (repulsive positive)
-  std::vector<double> dash_t;         // tangential dashpot force on i along t of the last step, N/m
+  LineAlignedVector<double> xi;                  // tangential stretch, m
+  LineAlignedVector<double> dash_n;              // normal dashpot force of the last step, N/m (repulsive positive)
+  LineAlignedVector<double> dash_t;              // tangential dashpot force on i along t of the last step, N/m
   // This step's geometry and springs (meaningful where active):
-  std::vector<double> nx, ny;         // unit normal from the first body (grain i) to the second
-  std::vector<double> arm_i;          // distance from i's centre to the contact point, m
-  std::vector<double> arm_j;          // same for grain j (0 for a wall)
-  std::vector<double> spring_n;       // kn*delta, N/m: repulsive normal spring force
-  std::vector<double> spring_t;       // -ks*xi, N/m: tangential spring force on i along t
+  LineAlignedVector<double> nx, ny;              // unit normal from the first body (grain i) to the second
+  LineAlignedVector<double> arm_i;               // distance from i's centre to the contact point, m
+  LineAlignedVector<double> arm_j;               // same for grain j (0 for a wall)
+  LineAlignedVector<double> spring_n;            // kn*delta, N/m: repulsive normal spring force
+  LineAlignedVector<double> spring_t;            // -ks*xi, N/m: tangential spring force on i along t
   // The scheme's own: implicit, the pair's response 1/(1 + dt*eta_n*W_n) and 1/(1 + dt*eta_s*W_t);
   // explicit, the approach and slide velocities (m/s) at the step's start, for the finish.
-  std::vector<double> gain_n;
-  std::vector<double> gain_t;
-  std::vector<std::uint32_t> law;     // index into the contact-law table
-  std::vector<std::uint8_t> active;   // overlapping this step
-  std::vector<std::uint8_t> sliding;  // the slider holds |Ft| = mu*Fn this step
+  LineAlignedVector<double> gain_n;
+  LineAlignedVector<double> gain_t;
+  LineAlignedVector<std::uint32_t> law;          // index into the contact-law table
+  LineAlignedVector<std::uint8_t> active;        // overlapping this step
+  LineAlignedVector<std::uint8_t> sliding;       // the slider holds |Ft| = mu*Fn this step
 
   std::size_t size() const { return first.size(); }
 

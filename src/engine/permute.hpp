@@ -5,9 +5,9 @@
 namespace shearbox {
 
 // Reorders v by `order`: new index k takes old index order[k].
-template <class T>
-void permute_by(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out;  // filled as it grows: zeroing it first would cost a pass of its own
+template <class T, class Allocator>
+void permute_by(std::vector<T, Allocator>& v, const std::vector<std::uint32_t>& order) {
+  std::vector<T, Allocator> out;  // filled as it grows: zeroing it first would cost a pass of its own
   out.reserve(order.size());
   for (std::uint32_t from : order) out.push_back(v[from]);
   v.swap(out);

@@ -171,6 +171,7 @@ void World::rebuild_lists() {
   std::vector<float>().swap(dash_before_t_);
   dash_before_step_ = kNoStep;
   neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
+  line_up_wall_regions();
   // A pair's law depends only on its grains' materials: found once a list, not every step.
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));
@@ -179,6 +180,24 @@ void World::rebuild_lists() {
   list_cpu_started_ = processor_seconds();
   list_first_step_ = step_count_;
   list_timed_ = true;
+}
+
+// The two regions' wall contacts on cache lines apart. The two threads write them at every step,
+// and a line that held some of each would pass between the cores at each write: in the converged
+// peer that made the wall contacts' geometry three times as costly on two threads as on one
+// (docs/performance.md, item 44). Unused slots fill the line where region 0's end. The list stays
+// sorted by grain (the slots take region 0's last grain), and the slots are in no colour.
+void World::line_up_wall_regions() {
+  ContactSet& s = wall_contacts_;
+  const std::size_t at = region_walls(1).first;
+  const std::size_t slots = (kCacheLine - at % kCacheLine) % kCacheLine;  // a line holds 64 flags
+  if (at == 0 || at == s.size() || slots == 0) return;
+  const auto where = std::ptrdiff_t(at);
+  s.for_each_array([&](auto& v) { v.insert(v.begin() + where, slots, {}); });
+  std::fill_n(s.first.begin() + where, slots, colouring_.split - 1);
+  std::fill_n(s.second.begin() + where, slots, kUnusedSlot);
+  for (std::uint32_t& k : colouring_.wall_order)
+    if (k >= at) k += std::uint32_t(slots);
 }
 
 // The list that ends was stepped on the threads two_threads_ chose since list_started_ (the
@@ -199,11 +218,7 @@ void World::begin_step(bool complete) {
   step_sums_ = {};
   fused_sums_ = {};
   finish_pairs_now_ = complete || settings_.integrator.scheme == Scheme::implicit_dashpots;
-  wall_at_end_.assign(wall_contacts_.size(), 0);
-  for (auto& part : wall_loads_) {
-    part.reserve(walls_.size() + 8);  // so that the two regions' loads never share a cache line
-    part.assign(walls_.size(), WallLoad{});
-  }
+  wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) {
     step_largest_.assign(4, 0.0);
     ++team_step_;
@@ -388,6 +403,7 @@ void World::wall_geometry(int region) {
   const bool implicit = settings_.integrator.scheme == Scheme::implicit_dashpots;
   const auto [begin, end] = region_walls(region);
   for (std::size_t k = begin; k < end; ++k) {
+    if (s.second[k] == kUnusedSlot) continue;
     const std::uint32_t i = s.first[k];
     const Wall& wall = walls_[s.second[k]];
     s.law[k] = static_cast<std::uint32_t>(laws_.index(grains_.material[i], wall.material));
@@ -654,7 +670,7 @@ void World::add_logged_impulses(int region) {
   const auto [begin, end] = group_pairs(2);
   const std::size_t side = region == 0 ? 0 : 3;
   const double *dx = joining_log_[side].data(), *dy = joining_log_[side + 1].data(), *dw = joining_log_[side + 2].data();
-  const std::vector<std::uint32_t>& grain = region == 0 ? pairs_.first : pairs_.second;
+  const LineAlignedVector<std::uint32_t>& grain = region == 0 ? pairs_.first : pairs_.second;
   for (std::size_t k = begin; k < end; ++k) {
     if (!pairs_.active[k]) continue;
     Velocity& v = grains_.vel[grain[k]];
@@ -705,9 +721,12 @@ void World::finish_walls(int region) {
   const double dt = settings_.dt;
   EnergyLedger e = step_sums_[3 + std::size_t(region)];
   std::vector<WallLoad>& loads = wall_loads_[std::size_t(region)];
+  loads.reserve(walls_.size() + 8);  // so that the two regions' loads never share a cache line
+  loads.assign(walls_.size(), WallLoad{});  // by the region's own thread, on its own lines
   const auto [begin, end] = region_walls(region);
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = wall_contacts_.first[k], w = wall_contacts_.second[k];
+    if (w == kUnusedSlot) continue;
     const Wall& wall = walls_[w];
     const Velocity vw{wall.velocity.x, wall.velocity.y, 0.0};
     finish_contact(wall_contacts_, k, grains_.vel[i], vel_old_[i], vw, vw, e);
@@ -752,10 +771,10 @@ double World::elastic_energy() const {
   }).e;
   double walls = 0.0;
   for (std::size_t k = 0; k < wall_contacts_.size(); ++k) {
+    if (!wall_contacts_.active[k]) continue;  // a wall contact counts only once, as the step found it
     const std::uint32_t i = wall_contacts_.first[k];
     const Wall& w = walls_[wall_contacts_.second[k]];
     const ContactLaw& law = laws_.get(grains_.material[i], w.material);
-    if (!wall_contacts_.active[k]) continue;  // a wall contact counts only once, as the step found it
     const double d = std::sqrt(closest_on_segment({grains_.pos[i].x, grains_.pos[i].y}, w.a, w.b).distance2);
     const double delta = grains_.radius[i] - d;
     if (delta > 0.0) walls += 0.5 * law.kn * delta * delta;

@@ -185,6 +185,7 @@ class World {
   void end_step();
   void start_step(int region);
   void wall_geometry(int region);
+  void line_up_wall_regions();
   double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);
   void apply_springs(bool team);
   void extrapolate_dashpots(int group);
@@ -211,7 +212,7 @@ class World {
   ContactSet pairs_;
   ContactSet wall_contacts_;
   Colouring colouring_;
-  std::vector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
+  LineAlignedVector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
   std::vector<Velocity> wall_vel_;         // wall velocities as bodies of zero inverse mass
   // This step's energy terms: pairs of regions 0 and 1, joining pairs, wall contacts of regions 0
   // and 1; and the loads each region's wall contacts put on the walls (summed after the step).

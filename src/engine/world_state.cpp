@@ -26,7 +26,10 @@ void put(ByteWriter& out, const ContactSet& s) {
   s.for_each_array([&](const auto& v) { out.put_vector(v); });
 }
 void get(ByteReader& in, ContactSet& s) {
-  s.for_each_array([&](auto& v) { v = in.get_vector<typename std::decay_t<decltype(v)>::value_type>(); });
+  s.for_each_array([&](auto& v) {
+    const auto read = in.get_vector<typename std::decay_t<decltype(v)>::value_type>();
+    v.assign(read.begin(), read.end());
+  });
   s.for_each_array([&](const auto& v) {
     if (v.size() != s.size()) throw std::runtime_error("checkpoint: contact set arrays differ in length");
   });

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <utility>
 #include <vector>
@@ -30,6 +31,28 @@ World settled_bed() {
   return w;
 }
 
+// The two threads write their regions' wall contacts at every step: no cache line may hold some
+// of each (World::line_up_wall_regions). Region 1's start a line in every array, and the slots
+// before them hold no contact.
+TEST(Colouring, RegionsWallContactsOnCacheLinesApart) {
+  const World w = settled_bed();
+  const ContactSet& walls = w.wall_contacts();
+  const std::size_t at = w.region_walls(1).first;
+  ASSERT_GT(at, 0u);  // both regions touch the side walls
+  ASSERT_LT(at, walls.size());
+  walls.for_each_array([&](const auto& v) {
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(v.data() + at) % kCacheLine, 0u);
+  });
+  std::size_t slots = 0;
+  for (std::size_t k = at; k-- > 0 && walls.second[k] == kUnusedSlot; ++slots) {
+    EXPECT_FALSE(walls.active[k]);
+    EXPECT_EQ(walls.xi[k], 0.0);
+    EXPECT_EQ(walls.first[k], w.colouring().split - 1);  // still sorted by grain
+  }
+  EXPECT_LT(slots, kCacheLine);
+  EXPECT_EQ(std::count(walls.second.begin(), walls.second.end(), kUnusedSlot), std::ptrdiff_t(slots));
+}
+
 // A hex lattice of touching disks, `rows` deep and `cols` wide, on a floor, under gravity.
 double hex_bed_width(std::size_t cols) { return 2.0 * kRadius * double(cols) + kRadius; }
 World hex_bed(std::size_t rows, std::size_t cols) {
@@ -51,14 +74,17 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   const ContactSet& walls = w.wall_contacts();
   const std::size_t n = w.grains().size(), half = c.split;
   ASSERT_GT(c.colours(), 2u);
-  // The pair ranges tile the stored pairs; the wall order is a permutation of the wall contacts.
+  // The pair ranges tile the stored pairs; the wall order is a permutation of the wall contacts
+  // but for the unused slots (World::line_up_wall_regions).
   EXPECT_EQ(c.pair_offsets.front(), 0u);
   EXPECT_EQ(c.pair_offsets.back(), pairs.size());
   EXPECT_TRUE(std::is_sorted(c.pair_offsets.begin(), c.pair_offsets.end()));
-  std::vector<std::uint32_t> order = c.wall_order;
+  std::vector<std::uint32_t> order = c.wall_order, used;
+  for (std::uint32_t k = 0; k < walls.size(); ++k)
+    if (walls.second[k] != kUnusedSlot) used.push_back(k);
   std::sort(order.begin(), order.end());
-  for (std::size_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
-  EXPECT_EQ(c.wall_offsets.back(), walls.size());
+  EXPECT_EQ(order, used);
+  EXPECT_EQ(c.wall_offsets.back(), used.size());
   // The split balances the contact work, so it is not far from the middle of a settled bed.
   EXPECT_GT(half, n / 4);
   EXPECT_LT(half, 3 * n / 4);
@@ -155,8 +181,8 @@ TEST(Colouring, ALongListIsBuiltTheSameOnOneThreadAndTwo) {
   EXPECT_EQ(one.pairs.dash_t, two.pairs.dash_t);
   // The per-step arrays: sized on one thread; zero on two (law zeroed by the first, gain_t by the second).
   EXPECT_EQ(one.pairs.nx.size(), one.pairs.size());
-  EXPECT_EQ(two.pairs.law, std::vector<std::uint32_t>(two.pairs.size(), 0));
-  EXPECT_EQ(two.pairs.gain_t, std::vector<double>(two.pairs.size(), 0.0));
+  EXPECT_EQ(two.pairs.law, LineAlignedVector<std::uint32_t>(two.pairs.size(), 0));
+  EXPECT_EQ(two.pairs.gain_t, LineAlignedVector<double>(two.pairs.size(), 0.0));
   EXPECT_EQ(one.walls.first, two.walls.first);
   EXPECT_EQ(one.colouring.pair_offsets, two.colouring.pair_offsets);
   EXPECT_EQ(one.colouring.wall_order, two.colouring.wall_order);
