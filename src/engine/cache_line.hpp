@@ -4,6 +4,8 @@
 // between the two regions of a step (World), it lines up the second region's part on a fresh
 // line, and that needs the array's first element on a line boundary (malloc aligns to 16 bytes).
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <new>
 #include <vector>
 
@@ -17,8 +19,20 @@ struct CacheLineAllocator {
   CacheLineAllocator() = default;
   template <class U>
   CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kCacheLine})); }
-  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t{kCacheLine}); }
+  // A line more than asked, from plain operator new, rounded up to a line; the block's own address
+  // is kept in the word before. (The aligned operator new made the peak at a million grains 667
+  // bytes a grain instead of 517: glibc's aligned allocation does not hand big blocks back alike.)
+  T* allocate(std::size_t n) {
+    char* block = static_cast<char*>(::operator new(n * sizeof(T) + kCacheLine));
+    char* aligned = block + (kCacheLine - reinterpret_cast<std::uintptr_t>(block) % kCacheLine);
+    std::memcpy(aligned - sizeof(char*), &block, sizeof(char*));
+    return reinterpret_cast<T*>(aligned);
+  }
+  void deallocate(T* p, std::size_t) noexcept {
+    char* block;
+    std::memcpy(&block, reinterpret_cast<char*>(p) - sizeof(char*), sizeof(char*));
+    ::operator delete(block);
+  }
   template <class U>
   bool operator==(const CacheLineAllocator<U>&) const noexcept { return true; }
 };
