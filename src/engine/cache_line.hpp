@@ -40,4 +40,10 @@ struct CacheLineAllocator {
 template <class T>
 using LineAlignedVector = std::vector<T, CacheLineAllocator<T>>;
 
+// A value on a cache line of its own: one thread's part of a per-region array of sums.
+template <class T>
+struct alignas(kCacheLine) OnItsOwnLine {
+  T value{};
+};
+
 }  // namespace shearbox

@@ -133,7 +133,7 @@ void World::step(bool complete) {
 }
 
 bool World::rebuild_due() const {
-  const double move2 = std::max(region_drift_[0].move2, region_drift_[1].move2);
+  const double move2 = std::max(region_drift_[0].value.move2, region_drift_[1].value.move2);
   return force_rebuild_ || neighbors_.outlived(step_count_) ||
          (moves_measured_ ? neighbors_.stale_after(grains_.size(), move2, walls_) : neighbors_.stale(grains_, walls_));
 }
@@ -215,8 +215,6 @@ void World::begin_step(bool complete) {
   vel_old_.resize(grains_.size());
   wall_vel_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
-  step_sums_ = {};
-  fused_sums_ = {};
   finish_pairs_now_ = complete || settings_.integrator.scheme == Scheme::implicit_dashpots;
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) {
@@ -240,12 +238,13 @@ void World::end_step() {
     pairs_pending_ = false;
   }
   if (finish_pairs_now_) {
-    for (const EnergyLedger& part : step_sums_) ledger_ += part;
+    for (const OnItsOwnLine<EnergyLedger>& part : step_sums_) ledger_ += part.value;
   } else {
-    pending_sums_ = step_sums_;  // the walls' terms; the pairs' come with the next step
+    for (std::size_t p = 0; p < step_sums_.size(); ++p)  // the walls' terms; the pairs' come with the next step
+      pending_sums_[p] = step_sums_[p].value;
     pairs_pending_ = true;
   }
-  bool finite = region_drift_[0].finite && region_drift_[1].finite;
+  bool finite = region_drift_[0].value.finite && region_drift_[1].value.finite;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     walls_[w].force = wall_loads_[0][w].force + wall_loads_[1][w].force;
     walls_[w].torque = wall_loads_[0][w].torque + wall_loads_[1][w].torque;
@@ -365,6 +364,7 @@ void World::step_passes(bool team) {
   // A region's springs need only its own gravity and wall contacts: no barrier before them (the
   // joining pairs wait for both regions inside apply_springs).
   each_region([&](int r) {
+    zero_sums(r);
     start_step(r);
     if (log_joining && r == 1) region1_started_.post(team_step_);
     wall_geometry(r);
@@ -380,11 +380,22 @@ void World::step_passes(bool team) {
   // Finishing reads velocities and the region's own positions; drift writes positions: each
   // thread drifts its region as soon as it has finished it.
   each_region([&](int r) {
-    if (finish_pairs_now_) step_sums_[std::size_t(r)] = finish_pairs(r);
+    if (finish_pairs_now_) step_sums_[std::size_t(r)].value = finish_pairs(r);
     finish_walls(r);
-    if (r == 0 && finish_pairs_now_) step_sums_[2] = finish_pairs(2);
+    if (r == 0 && finish_pairs_now_) step_sums_[2].value = finish_pairs(2);
     drift(r);
   });
+}
+
+// The step's sums that region r's thread adds to (its groups' and its wall contacts'; region 0's
+// thread also the joining group's), zeroed by that thread: zeroed by thread 0 for both, a line
+// would pass to the other core and back at every step.
+void World::zero_sums(int region) {
+  const auto r = std::size_t(region);
+  step_sums_[r].value = {};
+  step_sums_[3 + r].value = {};
+  fused_sums_[r] = {};
+  if (region == 0) step_sums_[2].value = {}, fused_sums_[2] = {};
 }
 
 // v_n is kept for the energy bookkeeping; gravity acts first.
@@ -437,7 +448,7 @@ void World::wall_geometry(int region) {
     if (!settings_.integrator.warm_start || !implicit) s.dash_n[k] = s.dash_t[k] = 0.0;
     wall_at_end_[k] = q.at_end;
   }
-  step_sums_[3 + std::size_t(region)].lost_at_opening += drop_duplicate_wall_ends(begin, end);
+  step_sums_[3 + std::size_t(region)].value.lost_at_opening += drop_duplicate_wall_ends(begin, end);
 }
 
 // Where segments meet (a box corner, a lip on a wall, two boxes' walls in line), a grain near the
@@ -716,10 +727,10 @@ EnergyLedger World::finish_pairs(int group) {
 
 // A region's wall contacts: their energy terms into the region's part of the step's sums, the
 // force and torque they put on each wall into the region's part of the walls' loads. The sums
-// are kept in a local until the end: the two regions' parts share a cache line.
+// are kept in a local until the end, where the thread stores them once.
 void World::finish_walls(int region) {
   const double dt = settings_.dt;
-  EnergyLedger e = step_sums_[3 + std::size_t(region)];
+  EnergyLedger e = step_sums_[3 + std::size_t(region)].value;
   std::vector<WallLoad>& loads = wall_loads_[std::size_t(region)];
   loads.reserve(walls_.size() + 8);  // so that the two regions' loads never share a cache line
   loads.assign(walls_.size(), WallLoad{});  // by the region's own thread, on its own lines
@@ -736,7 +747,7 @@ void World::finish_walls(int region) {
     loads[w].force = loads[w].force - f;
     loads[w].torque += cross(wall_contact_point(k) - wall.a, Vec2{-f.x, -f.y});
   }
-  step_sums_[3 + std::size_t(region)] = e;
+  step_sums_[3 + std::size_t(region)].value = e;
 }
 
 // Also tells whether the region's new state is finite, and how far its grains are from the
@@ -744,7 +755,7 @@ void World::finish_walls(int region) {
 void World::drift(int region) {
   const auto [begin, end] = region_grains(region);
   const Position* ref = neighbors_.reference_positions().data();  // sized as the grains: step() rebuilt
-  region_drift_[std::size_t(region)] =
+  region_drift_[std::size_t(region)].value =
       kernels().drift_grains(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref, begin, end, settings_.dt);
 }
 

@@ -184,6 +184,7 @@ class World {
   void step_passes(bool team);
   void end_step();
   void start_step(int region);
+  void zero_sums(int region);
   void wall_geometry(int region);
   void line_up_wall_regions();
   double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);
@@ -215,8 +216,9 @@ class World {
   LineAlignedVector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
   std::vector<Velocity> wall_vel_;         // wall velocities as bodies of zero inverse mass
   // This step's energy terms: pairs of regions 0 and 1, joining pairs, wall contacts of regions 0
-  // and 1; and the loads each region's wall contacts put on the walls (summed after the step).
-  std::array<EnergyLedger, 5> step_sums_;
+  // and 1, each on a line of its own and zeroed by the thread that adds to it; and the loads each
+  // region's wall contacts put on the walls (summed after the step).
+  std::array<OnItsOwnLine<EnergyLedger>, 5> step_sums_;
   // A step whose pairs' finish is pending: its terms wait in pending_sums_ (the walls' at once, the
   // pairs' from the next step's contact pass, which sums them group by group in fused_sums_).
   bool finish_pairs_now_ = true;
@@ -263,7 +265,7 @@ class World {
   // What each region's drift found: whether it wrote only finite values, and its grains' largest
   // squared move from the neighbour list's reference positions (measured as it moves them, so
   // that no thread reads the other's grains to decide on a rebuild; valid while moves_measured_).
-  std::array<DriftResult, 2> region_drift_{};
+  std::array<OnItsOwnLine<DriftResult>, 2> region_drift_{};
   bool moves_measured_ = false;
   bool last_step_finite_ = true;
 };
