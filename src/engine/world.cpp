@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <ctime>
 #include <exception>
@@ -139,6 +140,9 @@ bool World::rebuild_due() const {
 }
 
 namespace {
+bool same_bits(double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); }
+bool same_bits(Vec2 p, Vec2 q) { return same_bits(p.x, q.x) && same_bits(p.y, q.y); }
+
 // The processor time of the whole program, all threads, s.
 double processor_seconds() { return double(std::clock()) / double(CLOCKS_PER_SEC); }
 
@@ -213,8 +217,7 @@ void World::choose_threads() {
 
 void World::begin_step(bool complete) {
   vel_old_.resize(grains_.size());
-  wall_vel_.resize(walls_.size());
-  for (std::size_t w = 0; w < walls_.size(); ++w) wall_vel_[w] = {walls_[w].velocity.x, walls_[w].velocity.y, 0.0};
+  refresh_wall_views();
   finish_pairs_now_ = complete || settings_.integrator.scheme == Scheme::implicit_dashpots;
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) {
@@ -228,6 +231,21 @@ void World::begin_step(bool complete) {
     dash_before_n_.resize(pairs_.size());
     dash_before_t_.resize(pairs_.size());
     dash_before_step_ = step_count_;
+  }
+}
+
+// Each wall's view written only where it differs, so that an unchanged view stays in the caches
+// of both cores.
+void World::refresh_wall_views() {
+  wall_views_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Wall& wall = walls_[w];
+    WallView& view = wall_views_[w];
+    if (!same_bits(view.a, wall.a)) view.a = wall.a;
+    if (!same_bits(view.b, wall.b)) view.b = wall.b;
+    if (!same_bits(Vec2{view.velocity.vx, view.velocity.vy}, wall.velocity))
+      view.velocity = {wall.velocity.x, wall.velocity.y, 0.0};
+    if (view.material != wall.material) view.material = wall.material;
   }
 }
 
@@ -416,7 +434,7 @@ void World::wall_geometry(int region) {
   for (std::size_t k = begin; k < end; ++k) {
     if (s.second[k] == kUnusedSlot) continue;
     const std::uint32_t i = s.first[k];
-    const Wall& wall = walls_[s.second[k]];
+    const WallView& wall = wall_views_[s.second[k]];
     s.law[k] = static_cast<std::uint32_t>(laws_.index(grains_.material[i], wall.material));
     const Vec2 p{grains_.pos[i].x, grains_.pos[i].y};
     const SegmentPoint q = closest_on_segment(p, wall.a, wall.b);
@@ -467,10 +485,10 @@ double World::drop_duplicate_wall_ends(std::size_t from, std::size_t m) {
       const double tol = 1e-6 * grains_.radius[i];
       for (std::size_t a = begin; a < end; ++a) {
         if (!s.active[a] || !wall_at_end_[a]) continue;
-        const Vec2 qa = closest_on_segment(p, walls_[s.second[a]].a, walls_[s.second[a]].b).point;
+        const Vec2 qa = closest_on_segment(p, wall_views_[s.second[a]].a, wall_views_[s.second[a]].b).point;
         for (std::size_t b = begin; b < end; ++b) {
           if (b == a || !s.active[b]) continue;
-          const Wall& wb = walls_[s.second[b]];
+          const WallView& wb = wall_views_[s.second[b]];
           const bool covered = wall_at_end_[b]
                                    ? (b < a && length(closest_on_segment(p, wb.a, wb.b).point - qa) < tol)
                                    : closest_on_segment(qa, wb.a, wb.b).distance2 < tol * tol;
@@ -507,7 +525,7 @@ void World::apply_springs(bool team) {
   auto wall_visit = [&](std::uint32_t k) {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
-    Velocity wall_velocity = wall_vel_[w.second[k]];  // immovable: inverse mass 0
+    Velocity wall_velocity = wall_views_[w.second[k]].velocity;  // immovable: inverse mass 0
     apply_impulse(frame_of(w, k), grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt, w.spring_n[k] + w.dash_n[k],
                   w.spring_t[k] + w.dash_t[k]);
     return 0.0;
@@ -579,7 +597,7 @@ void World::solve_dashpots_implicit(bool team) {
   auto wall_visit = [&](std::uint32_t k) {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
-    Velocity wall_velocity = wall_vel_[w.second[k]];
+    Velocity wall_velocity = wall_views_[w.second[k]].velocity;
     return solve_contact(frame_of(w, k), wall_springs_of(w, k, g.inverse[i]), laws_.at(w.law[k]), dashpots_of(w, k),
                          grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt);
   };
@@ -644,7 +662,7 @@ void World::apply_forces_explicit(bool team, bool log_joining) {
   auto wall_visit = [&](std::uint32_t k) {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
-    Velocity wall_velocity = wall_vel_[w.second[k]];  // immovable: inverse mass 0
+    Velocity wall_velocity = wall_views_[w.second[k]].velocity;  // immovable: inverse mass 0
     const ContactFrame f = frame_of(w, k);
     explicit_dashpots(w.spring_n[k], w.spring_t[k], laws_.at(w.law[k]), relative(f, vel_old_[i], wall_velocity),
                       dashpots_of(w, k));
@@ -738,12 +756,12 @@ void World::finish_walls(int region) {
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = wall_contacts_.first[k], w = wall_contacts_.second[k];
     if (w == kUnusedSlot) continue;
-    const Wall& wall = walls_[w];
-    const Velocity vw{wall.velocity.x, wall.velocity.y, 0.0};
+    const WallView& wall = wall_views_[w];
+    const Velocity& vw = wall.velocity;
     finish_contact(wall_contacts_, k, grains_.vel[i], vel_old_[i], vw, vw, e);
     if (!wall_contacts_.active[k]) continue;
     const Vec2 f = wall_contact_force(k);  // on the grain
-    e.wall_work += dt * dot(f, wall.velocity);
+    e.wall_work += dt * dot(f, Vec2{vw.vx, vw.vy});
     loads[w].force = loads[w].force - f;
     loads[w].torque += cross(wall_contact_point(k) - wall.a, Vec2{-f.x, -f.y});
   }

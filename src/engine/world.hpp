@@ -184,6 +184,7 @@ class World {
   void step_passes(bool team);
   void end_step();
   void start_step(int region);
+  void refresh_wall_views();
   void zero_sums(int region);
   void wall_geometry(int region);
   void line_up_wall_regions();
@@ -214,7 +215,15 @@ class World {
   ContactSet wall_contacts_;
   Colouring colouring_;
   LineAlignedVector<std::uint8_t> wall_at_end_;  // this step: the wall contact is at a rounded end
-  std::vector<Velocity> wall_vel_;         // wall velocities as bodies of zero inverse mass
+  // The walls as the step's passes read them, apart from walls_, whose loads thread 0 writes at
+  // every step: a region's thread reading walls_ would take those lines from the other core each
+  // step. begin_step() rewrites a wall's view only where a value changed (a moving wall's ends).
+  struct WallView {
+    Vec2 a, b;          // end points, m
+    Velocity velocity;  // as a body of zero inverse mass
+    std::uint32_t material = 0;
+  };
+  LineAlignedVector<WallView> wall_views_;
   // This step's energy terms: pairs of regions 0 and 1, joining pairs, wall contacts of regions 0
   // and 1, each on a line of its own and zeroed by the thread that adds to it; and the loads each
   // region's wall contacts put on the walls (summed after the step).
