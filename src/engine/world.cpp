@@ -220,10 +220,7 @@ void World::begin_step(bool complete) {
   refresh_wall_views();
   finish_pairs_now_ = complete || settings_.integrator.scheme == Scheme::implicit_dashpots;
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
-  if (threaded()) {
-    step_largest_.assign(4, 0.0);
-    ++team_step_;
-  }
+  if (threaded()) ++team_step_;
   const IntegratorSettings& integ = settings_.integrator;
   keep_dash_before_ = integ.scheme == Scheme::implicit_dashpots && integ.warm_start && integ.extrapolate_warm_start;
   extrapolate_now_ = keep_dash_before_ && dash_before_step_ != kNoStep && dash_before_step_ + 1 == step_count_;
@@ -614,11 +611,11 @@ void World::solve_dashpots_implicit(bool team) {
     // thread may start the next sweep while the other still reads this one's.
     const auto t = std::size_t(omp_get_thread_num());
     for (int n = 0; n < set.max_sweeps; ++n) {
-      double* slot = step_largest_.data() + std::size_t(n & 1) * 2;
+      const auto parity = std::size_t(n & 1);
       const double mine = in_colour_order(pair_run, wall_visit, true);
-      if (t < 2) slot[t] = mine;
+      if (t < 2) sweep_largest_[t].value[parity] = mine;
       team_barrier_.wait(int(t));
-      const double res = std::max(slot[0], slot[1]);
+      const double res = std::max(sweep_largest_[0].value[parity], sweep_largest_[1].value[parity]);
       sweep = n + 1;
       residual = res;
       if (res <= set.tolerance) break;  // both threads see the same res and stop together

@@ -239,7 +239,8 @@ class World {
     double torque = 0.0;
   };
   std::array<std::vector<WallLoad>, 2> wall_loads_;
-  std::vector<double> step_largest_;       // the sweeps' largest changes per thread, by sweep parity
+  // The sweeps' largest changes, by thread (each on its own line: both write at every sweep) and parity.
+  std::array<OnItsOwnLine<std::array<double, 2>>, 2> sweep_largest_{};
   // The explicit scheme's joining pairs on two threads (apply_forces_explicit): their impulses,
   // logged by thread 0 (ImpulseLog: i's changes, then j's), and the signals of a threaded step
   // (team_step_ numbers them): region 1's step has started, the log is written.
