@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "scaling: scheme '%s' is neither implicit nor explicit\n", scheme.c_str());
     return 2;
   }
-  keep_freed_memory_for_reuse();  // as the command line does
+  keep_freed_memory_for_reuse(n);  // as the command line does (scenarios/world_setup.cpp)
   WorldSettings s;
   s.adapt_threads = false;  // the threads asked for, throughout
   s.dt = scheme == "explicit" ? 2.5e-5 : 1e-4;

@@ -12,14 +12,12 @@
 
 #include "cli/commands.hpp"
 #include "engine/guards.hpp"
-#include "engine/memory_reuse.hpp"
 #include "scene/diagnostics.hpp"
 #include "scenarios/checkpoint.hpp"
 #include "scenarios/output_dir.hpp"
 
 int main(int argc, char** argv) {
   using namespace shearbox;
-  keep_freed_memory_for_reuse();
   CLI::App app{"shearbox: Discrete Element Method shear tests of 2-D grain assemblies"};
   app.require_subcommand(0, 1);
   CommandOptions opt;

@@ -9,18 +9,19 @@
 
 namespace shearbox {
 
-bool keep_freed_memory_for_reuse() {
+bool keep_freed_memory_for_reuse(std::size_t grains) {
 #if defined(__GLIBC__)
+  if (grains >= kReuseBelowGrains) return false;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables && std::strstr(tunables, "glibc.malloc.")) return false;  // the user's own choice
   // The values glibc's own adjustment reaches at most (its largest mapping threshold, and twice
   // it for the trim): blocks up to 32 MB come from the heap and are reused, bigger ones are
-  // mapped and given back when freed, and the heap keeps up to 64 MB free. At a million grains
-  // the peak stays where it was (491 to 538 against 517 bytes a grain).
+  // mapped and given back when freed, and the heap keeps up to 64 MB free.
   constexpr int kMapAbove = 32 * 1024 * 1024;
   constexpr int kKeepFree = 2 * kMapAbove;
   return mallopt(M_MMAP_THRESHOLD, kMapAbove) == 1 && mallopt(M_TRIM_THRESHOLD, kKeepFree) == 1;
 #else
+  (void)grains;
   return false;
 #endif
 }

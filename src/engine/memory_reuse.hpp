@@ -4,15 +4,21 @@
 // A neighbour rebuild frees the old lists and their work arrays and allocates new ones of about
 // the same size. By default glibc gives the top of its heap back to the system once more than
 // 128 KB of it is free, so at 3 000 grains each rebuild faulted the same pages in again: in.shear2d
-// (1 108 rebuilds) took 14 400 page faults instead of 900, and about 7 % longer
-// (docs/performance.md, item 47). glibc raises that limit by itself only once it has freed a block
-// it had mapped on its own (128 KB and up), which big beds do and small ones never do.
+// (1 108 rebuilds) took 14 400 page faults instead of 900, and 3 to 4 % longer
+// (docs/performance.md, item 47). glibc raises that limit by itself once it has freed a block it
+// had mapped on its own: for a bed of a million grains its limits end near the size of the
+// biggest arrays, which serves as well, and fixing them there raised the peak memory from 523 to
+// 559 bytes a grain. So only beds below kReuseBelowGrains get fixed limits.
 //
-// Process-wide, so an application calls it once at its start (the command line, the benchmarks),
-// not the engine. It leaves the allocator alone when GLIBC_TUNABLES sets any of its own values.
+// Process-wide, so it is the application's call (the scenarios' make_world, the benchmarks), not
+// the engine's. It leaves the allocator alone when GLIBC_TUNABLES sets any of its values.
+#include <cstddef>
+
 namespace shearbox {
 
-// Returns whether the allocator was changed.
-bool keep_freed_memory_for_reuse();
+inline constexpr std::size_t kReuseBelowGrains = 500000;
+
+// For a bed of `grains` grains. Returns whether this call set the allocator's limits.
+bool keep_freed_memory_for_reuse(std::size_t grains);
 
 }  // namespace shearbox

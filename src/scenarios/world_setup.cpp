@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <omp.h>
 
+#include "engine/memory_reuse.hpp"
+
 namespace shearbox {
 
 namespace {
@@ -37,6 +39,7 @@ World make_world(const Scene& scene) {
   refuse_beyond_limit(scene);
   WorldSettings settings = scene.settings;
   settings.adapt_threads = !threads_fixed;
+  keep_freed_memory_for_reuse(scene.grains.size());  // the rebuilds' arrays reused, not faulted in again
   return World(scene.grains, scene.walls, scene.laws, settings);
 }
 

@@ -1,6 +1,6 @@
-// keep_freed_memory_for_reuse (engine/memory_reuse.hpp): memory a rebuild frees is kept for the
-// next one, so that allocating it again faults no page in, while blocks above 32 MB are still
-// given back to the system. Page faults are counted by the kernel (getrusage), so the test does
+// keep_freed_memory_for_reuse (engine/memory_reuse.hpp): for a bed below kReuseBelowGrains, memory
+// a rebuild frees is kept for the next one, so that allocating it again faults no page in, while
+// blocks above 32 MB are still given back to the system; a bigger bed leaves glibc to itself. Page faults are counted by the kernel (getrusage), so the test does
 // not depend on the machine's speed.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -45,7 +45,7 @@ TEST(MemoryReuse, FreedBlocksAreReusedWithoutFaultingPagesIn) {
   if (!SHEARBOX_OWN_ALLOCATOR) GTEST_SKIP() << "the sanitizer's allocator replaces glibc's";
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables && std::strstr(tunables, "glibc.malloc.")) GTEST_SKIP() << "GLIBC_TUNABLES sets the allocator";
-  ASSERT_TRUE(keep_freed_memory_for_reuse());
+  ASSERT_TRUE(keep_freed_memory_for_reuse(3000));
   // 8 MB in blocks of 64 KB (a 3 000-grain list's arrays are 30 to 60 KB): 2 048 pages of 4 KB.
   constexpr std::size_t kBlocks = 128, kBytes = 64 * 1024, kPages = kBlocks * kBytes / 4096;
   faults_to_fill_and_free(kBlocks, kBytes);  // the heap grows to its size once
@@ -57,7 +57,7 @@ TEST(MemoryReuse, BlocksAbove32MegabytesAreStillGivenBack) {
   if (!SHEARBOX_OWN_ALLOCATOR) GTEST_SKIP() << "the sanitizer's allocator replaces glibc's";
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables && std::strstr(tunables, "glibc.malloc.")) GTEST_SKIP() << "GLIBC_TUNABLES sets the allocator";
-  ASSERT_TRUE(keep_freed_memory_for_reuse());
+  ASSERT_TRUE(keep_freed_memory_for_reuse(3000));
   constexpr std::size_t kBytes = 40u << 20, kPages = kBytes / 4096;  // 10 240 pages
   faults_to_fill_and_free(1, kBytes);
   // A mapped block comes back as fresh pages, each faulted in when written (a huge page faults
@@ -69,8 +69,14 @@ TEST(MemoryReuse, LeavesTheAllocatorAloneWhenTheUserTunesIt) {
   const char* before = std::getenv("GLIBC_TUNABLES");
   const std::string saved = before ? before : "";
   setenv("GLIBC_TUNABLES", "glibc.malloc.trim_threshold=131072", 1);
-  EXPECT_FALSE(keep_freed_memory_for_reuse());
+  EXPECT_FALSE(keep_freed_memory_for_reuse(3000));
   if (before) setenv("GLIBC_TUNABLES", saved.c_str(), 1); else unsetenv("GLIBC_TUNABLES");
+}
+
+TEST(MemoryReuse, LeavesTheAllocatorAloneForABigBed) {
+  // glibc's own adjustment serves a big bed, with a lower peak (memory_reuse.hpp).
+  EXPECT_FALSE(keep_freed_memory_for_reuse(kReuseBelowGrains));
+  EXPECT_FALSE(keep_freed_memory_for_reuse(1000000));
 }
 
 }  // namespace
