@@ -167,6 +167,7 @@ class OneThreadWhile {
 }  // namespace
 
 void World::rebuild_lists() {
+  const auto started = std::chrono::steady_clock::now();
   choose_threads();
   const OneThreadWhile alone(settings_.adapt_threads && !two_threads_);
   complete_step();  // the pending finish needs the list it was computed on
@@ -181,6 +182,7 @@ void World::rebuild_lists() {
     pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));
   force_rebuild_ = false;
   list_started_ = std::chrono::steady_clock::now();
+  rebuild_seconds_ += std::chrono::duration<double>(list_started_ - started).count();
   list_cpu_started_ = processor_seconds();
   list_first_step_ = step_count_;
   list_timed_ = true;

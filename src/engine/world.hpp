@@ -138,6 +138,9 @@ class World {
   const SolverStats& solver_stats() const { return stats_; }
   const NeighborList& neighbor_list() const { return neighbors_; }
   const Colouring& colouring() const { return colouring_; }
+  // Wall-clock seconds this World (this copy, in this process) has spent rebuilding the lists:
+  // where a fast bed's time goes besides the steps (docs/performance.md). Not saved in checkpoints.
+  double rebuild_seconds() const { return rebuild_seconds_; }
 
   // State energies, J/m: kinetic (translation + spin), gravitational (relative to y = 0) and
   // elastic (springs at the current positions; a stretch not yet released by an opened contact
@@ -257,6 +260,7 @@ class World {
   std::chrono::steady_clock::time_point list_started_{};
   double list_cpu_started_ = 0.0;  // the program's processor time then, s
   std::uint64_t list_first_step_ = 0;
+  double rebuild_seconds_ = 0.0;
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
   // The extrapolated warm start (IntegratorSettings::extrapolate_warm_start): each pair's dashpot
   // forces as the step before the last left them, kept by the spring pass of step

@@ -349,6 +349,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
                      {"within_limit", stability.stable}}},
       {"solver", solver_summary(world)},
       {"wall_time_s", result.wall_time_s},
+      {"neighbor_rebuild_wall_time_s", world.rebuild_seconds()},
       {"particle_steps_per_second", result.particle_steps_per_second},
   };
   write_json_atomically(options.out / "summary.json", summary);

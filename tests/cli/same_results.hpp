@@ -16,6 +16,7 @@ namespace shearbox::test {
 inline nlohmann::json without_timing(const std::filesystem::path& summary) {
   nlohmann::json j = nlohmann::json::parse(read_text(summary));
   j.erase("wall_time_s");
+  j.erase("neighbor_rebuild_wall_time_s");
   j.erase("particle_steps_per_second");
   return j;
 }

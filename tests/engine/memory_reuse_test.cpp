@@ -1,12 +1,14 @@
 // keep_freed_memory_for_reuse (engine/memory_reuse.hpp): for a bed below kReuseBelowGrains, memory
 // a rebuild frees is kept for the next one, so that allocating it again faults no page in, while
-// blocks above 32 MB are still given back to the system; a bigger bed leaves glibc to itself. Page faults are counted by the kernel (getrusage), so the test does
-// not depend on the machine's speed.
+// blocks above 32 MB are still given back to the system; a bigger bed leaves glibc to itself.
+// Page faults are counted by the kernel (getrusage), so the tests do not depend on the machine's
+// speed.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "engine/memory_reuse.hpp"
