@@ -748,8 +748,7 @@ EnergyLedger World::finish_pairs(int group) {
 void World::finish_walls(int region) {
   const double dt = settings_.dt;
   EnergyLedger e = step_sums_[3 + std::size_t(region)].value;
-  std::vector<WallLoad>& loads = wall_loads_[std::size_t(region)];
-  loads.reserve(walls_.size() + 8);  // so that the two regions' loads never share a cache line
+  LineAlignedVector<WallLoad>& loads = wall_loads_[std::size_t(region)];
   loads.assign(walls_.size(), WallLoad{});  // by the region's own thread, on its own lines
   const auto [begin, end] = region_walls(region);
   for (std::size_t k = begin; k < end; ++k) {

@@ -241,7 +241,7 @@ class World {
     Vec2 force;
     double torque = 0.0;
   };
-  std::array<std::vector<WallLoad>, 2> wall_loads_;
+  std::array<LineAlignedVector<WallLoad>, 2> wall_loads_;  // each region's on lines of its own
   // The sweeps' largest changes, by thread (each on its own line: both write at every sweep) and parity.
   std::array<OnItsOwnLine<std::array<double, 2>>, 2> sweep_largest_{};
   // The explicit scheme's joining pairs on two threads (apply_forces_explicit): their impulses,
