@@ -80,7 +80,7 @@ void BM_NeighborBuild(benchmark::State& state) {
   Colouring colouring;
   NeighborList list(w.settings().neighbor);
   for (auto _ : state) {
-    list.rebuild(g, w.walls(), pairs, walls, colouring, 0, false);
+    list.rebuild(g, w.walls(), pairs, walls, colouring, 0, false, widest_vector_isa());
     benchmark::DoNotOptimize(pairs.first.data());
   }
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(g.size()));

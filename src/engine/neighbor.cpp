@@ -9,6 +9,7 @@
 
 #include "engine/geometry.hpp"
 #include "engine/parallel.hpp"
+#include "engine/partner_search.hpp"
 #include "engine/permute.hpp"
 
 namespace shearbox {
@@ -25,6 +26,10 @@ struct Grid {
   std::vector<std::uint32_t> start;  // CSR over cells
   std::vector<std::uint32_t> items;  // grain indices, cell by cell, ascending within a cell
   std::vector<std::uint32_t> cell_of;
+  // The items' centres and radii, in item order and padded for a vector loop (partner_search.hpp).
+  std::vector<double> item_x, item_y, item_radius;
+
+  GridItems item_view() const { return {items.data(), item_x.data(), item_y.data(), item_radius.data()}; }
 
   std::size_t index(double x, double y) const {
     const auto cx = static_cast<std::size_t>(std::clamp((x - x0) / cell, 0.0, double(nx - 1)));
@@ -82,14 +87,16 @@ Grid build_grid(const Grains& g, double cell) {
   grid.items.resize(n);
   std::vector<std::uint32_t> fill(grid.start.begin(), grid.start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) grid.items[fill[grid.cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  grid.items.resize(n + kPartnerSearchPadding, 0);  // the padding is in no cell
+  for (std::vector<double>* v : {&grid.item_x, &grid.item_y, &grid.item_radius}) v->assign(n + kPartnerSearchPadding, 0.0);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::uint32_t i = grid.items[s];
+    grid.item_x[s] = g.pos[i].x;
+    grid.item_y[s] = g.pos[i].y;
+    grid.item_radius[s] = g.radius[i];
+  }
   return grid;
 }
-
-// The rebuild's heavier loops over the candidates fork from this many, not kParallelThreshold: the
-// other thread has nothing to do but wait for them, and at 3 000 grains (8 800 candidates) the
-// fork pays (over in.shear2d explicit's 1 108 rebuilds: applying the history 114-120 -> 68-74 ms,
-// the colouring 236-254 -> 202-218 ms).
-constexpr std::size_t kRebuildThreshold = 2048;
 
 // History of the candidates that carry any (in contact, or a stretch kept), to carry over to the
 // new list: grouped by first index (a counting sort: the pairs are stored in colour order, and a
@@ -116,18 +123,34 @@ HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const st
     return std::pair{a, b};
   };
   auto carries = [&](std::size_t k) { return set.active[k] || set.xi[k] != 0.0; };
+  // The list in two halves, one a thread: each counts its items by first index, then fills its
+  // part of each group, the first half's part first. So a group is in list order, on one thread
+  // or two. The counts become each half's fill positions.
+  const std::size_t m = set.size(), half = m / 2;
+  std::vector<std::uint32_t> lower(grains, 0), upper(grains, 0);
+  auto count = [&](std::size_t from, std::size_t to, std::vector<std::uint32_t>& counts) {
+    for (std::size_t k = from; k < to; ++k)
+      if (carries(k)) ++counts[keyed(k).first];
+  };
+  const bool together = m >= kRebuildForkPairs;
+  run_both(together, [&] { count(0, half, lower); }, [&] { count(half, m, upper); });
   HistoryIndex h;
   h.start.assign(grains + 1, 0);
-  for (std::size_t k = 0; k < set.size(); ++k)
-    if (carries(k)) ++h.start[keyed(k).first + 1];
-  std::partial_sum(h.start.begin(), h.start.end(), h.start.begin());
-  h.items.resize(h.start.back());
-  std::vector<std::uint32_t> fill(h.start.begin(), h.start.end() - 1);
-  for (std::size_t k = 0; k < set.size(); ++k) {
-    if (!carries(k)) continue;
-    const auto [a, b] = keyed(k);
-    h.items[fill[a]++] = {b, set.active[k], set.xi[k], set.dash_n[k], set.dash_t[k]};
+  for (std::size_t i = 0; i < grains; ++i) {
+    const std::uint32_t in_lower = lower[i], in_upper = upper[i];
+    lower[i] = h.start[i];
+    upper[i] = h.start[i] + in_lower;
+    h.start[i + 1] = h.start[i] + in_lower + in_upper;
   }
+  h.items.resize(h.start.back());
+  auto fill = [&](std::size_t from, std::size_t to, std::vector<std::uint32_t>& at) {
+    for (std::size_t k = from; k < to; ++k) {
+      if (!carries(k)) continue;
+      const auto [a, b] = keyed(k);
+      h.items[at[a]++] = {b, set.active[k], set.xi[k], set.dash_n[k], set.dash_t[k]};
+    }
+  };
+  run_both(together, [&] { fill(0, half, lower); }, [&] { fill(half, m, upper); });
   return h;
 }
 
@@ -144,12 +167,23 @@ void apply_history(ContactSet& set, const HistoryIndex& h, std::vector<std::uint
       set.dash_t[k] = h.items[m].dash_t;
       break;
     }
-  }, kRebuildThreshold);
+  }, kRebuildForkPairs);
+}
+
+// Sorts a grain's few partners, which come nearly in order (the grains are stored cell by cell
+// after each reordering): an insertion sort, without std::sort's set-up for a long range.
+void sort_few(std::uint32_t* first, std::uint32_t* last) {
+  for (std::uint32_t* p = first + (first != last); p < last; ++p) {
+    const std::uint32_t v = *p;
+    std::uint32_t* q = p;
+    for (; q > first && q[-1] > v; --q) *q = q[-1];
+    *q = v;
+  }
 }
 
 // The candidates' identities (first, second) of `set`, grain by grain in index order, each
-// grain's partners ascending, from `partners(i, take)`, which calls take(j) for each partner j of
-// grain i. One search a grain: blocks of grains are searched in parallel, each into a buffer of
+// grain's partners ascending, from `partners(i, out)`, which appends grain i's partners to out in
+// any order. One search a grain: blocks of grains are searched in parallel, each into a buffer of
 // its own, and joined in block order, so the list never depends on the number of threads. The
 // other arrays are left for the caller to size (they are set after the colouring).
 template <class Partners>
@@ -166,8 +200,8 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
     const std::size_t end = std::min(n, (b + 1) * kBlock);
     for (std::size_t i = b * kBlock; i < end; ++i) {
       const std::size_t from = f.second.size();
-      partners(i, [&](std::uint32_t j) { f.second.push_back(j); });
-      std::sort(f.second.begin() + std::ptrdiff_t(from), f.second.end());
+      partners(i, f.second);
+      sort_few(f.second.data() + from, f.second.data() + f.second.size());
       f.first.resize(f.second.size(), static_cast<std::uint32_t>(i));
     }
   }, 4);
@@ -241,7 +275,8 @@ void NeighborList::adapt_skin(std::uint64_t steps_lasted, double smallest_radius
 }
 
 bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs,
-                           ContactSet& wall_contacts, Colouring& colouring, std::uint64_t step, bool went_stale) {
+                           ContactSet& wall_contacts, Colouring& colouring, std::uint64_t step, bool went_stale,
+                           VectorIsa isa) {
   const std::size_t n = grains.size();
   double r_max = 0.0, r_min = n > 0 ? grains.radius[0] : 0.0;
   for (double r : grains.radius) r_max = std::max(r_max, r), r_min = std::min(r_min, r);
@@ -251,7 +286,7 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
   // Memory at a rebuild: the search's grid and the old lists' history end with search(); the new
   // per-step arrays are made after the colouring's work arrays are gone (the colouring moves only
   // identities and history). So the rebuild's peak stays near the lists' own size.
-  const Searched found = search(grains, walls, pairs, wall_contacts, r_max);
+  const Searched found = search(grains, walls, pairs, wall_contacts, r_max, isa);
   colouring.split = balanced_split(n, pairs, found.pairs_touching, wall_contacts, found.walls_touching);
   colour_contacts(n, pairs, wall_contacts, colouring, &found.pairs_touching, &found.tile);
   for (ContactSet* set : {&pairs, &wall_contacts}) zero_step_arrays(*set);
@@ -264,7 +299,7 @@ bool NeighborList::rebuild(Grains& grains, const Walls& walls, ContactSet& pairs
 }
 
 NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, ContactSet& pairs,
-                                            ContactSet& wall_contacts, double r_max) const {
+                                            ContactSet& wall_contacts, double r_max, VectorIsa isa) const {
   const std::size_t n = grains.size();
   const double skin = skin_;
   Searched found;
@@ -299,24 +334,29 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   }
 
   // Grain pairs: each grain lists its partners of higher index, ascending.
-  auto pairs_of = [&](std::size_t i, auto&& take) {
-    const Position pi = grains.pos[i];
+  const PartnerSearch partners_in_runs = partner_search(isa);
+  const GridItems items = grid.item_view();
+  auto pairs_of = [&](std::size_t i, std::vector<std::uint32_t>& out) {
     const std::size_t c = grid.cell_of[i];
     const std::size_t cx = c % grid.nx, cy = c / grid.nx;
-    const double ri = grains.radius[i];
     const std::size_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, grid.nx - 1);
-    // A row's three cells are one run of items (the cells are stored row by row): one loop a row
-    // instead of one a cell (a fifth less search time at 3 000 grains).
-    for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(cy + 1, grid.ny - 1); ++yy)
-      for (std::uint32_t s = grid.start[yy * grid.nx + x0], e = grid.start[yy * grid.nx + x1 + 1]; s < e; ++s) {
-        const std::uint32_t j = grid.items[s];
-        if (j <= i) continue;
-        const double dx = grains.pos[j].x - pi.x, dy = grains.pos[j].y - pi.y;
-        const double reach = ri + grains.radius[j] + skin;
-        if (dx * dx + dy * dy < reach * reach) take(j);
-      }
+    // A row's three cells are one run of items (the cells are stored row by row).
+    std::uint32_t begin[3], end[3];
+    std::size_t runs = 0, length = 0;
+    for (std::size_t yy = (cy > 0 ? cy - 1 : 0); yy <= std::min(cy + 1, grid.ny - 1); ++yy, ++runs) {
+      begin[runs] = grid.start[yy * grid.nx + x0];
+      end[runs] = grid.start[yy * grid.nx + x1 + 1];
+      length += end[runs] - begin[runs];
+    }
+    const std::size_t from = out.size();
+    out.resize(from + length + kPartnerSearchPadding);
+    const PartnerQuery query{static_cast<std::uint32_t>(i), grains.pos[i].x, grains.pos[i].y, grains.radius[i], skin};
+    out.resize(from + partners_in_runs(query, items, begin, end, runs, out.data() + from));
   };
   build_identities(pairs, n, pairs_of);
+  // Given back at once: held to the end of the search, they raised the peak at a million grains
+  // from 517 to 549 bytes a grain.
+  for (std::vector<double>* v : {&grid.item_x, &grid.item_y, &grid.item_radius}) std::vector<double>().swap(*v);
 
   // Grain-wall candidates: every grain against every wall (walls are few), the segment's distance
   // computed only inside its bounding box grown by the largest reach.
@@ -330,21 +370,25 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
     boxes[w] = {std::min(wall.a.x, wall.b.x) - grow, std::min(wall.a.y, wall.b.y) - grow,
                 std::max(wall.a.x, wall.b.x) + grow, std::max(wall.a.y, wall.b.y) + grow};
   }
-  auto walls_of = [&](std::size_t i, auto&& take) {
+  auto walls_of = [&](std::size_t i, std::vector<std::uint32_t>& out) {
     const Vec2 p{grains.pos[i].x, grains.pos[i].y};
     const double reach = grains.radius[i] + skin;
     for (std::size_t w = 0; w < walls.size(); ++w) {
       const Box& b = boxes[w];
       if (p.x < b.x0 || p.x > b.x1 || p.y < b.y0 || p.y > b.y1) continue;
-      if (closest_on_segment(p, walls[w].a, walls[w].b).distance2 < reach * reach) take(static_cast<std::uint32_t>(w));
+      if (closest_on_segment(p, walls[w].a, walls[w].b).distance2 < reach * reach) out.push_back(static_cast<std::uint32_t>(w));
     }
   };
   build_identities(wall_contacts, n, walls_of);
 
   start_history(wall_contacts, wall_history, found.walls_touching);
   start_history(pairs, pair_history, found.pairs_touching);
-  found.tile.resize(n);
-  for (std::size_t i = 0; i < n; ++i) found.tile[i] = grid.tile_of_cell(grid.cell_of[i]);
+  if (grid.nx <= kTileCells && grid.ny <= kTileCells) {
+    found.tile.assign(n, 0);  // one tile
+  } else {
+    found.tile.resize(n);
+    parallel_for(n, [&](std::size_t i) { found.tile[i] = grid.tile_of_cell(grid.cell_of[i]); });
+  }
   return found;
 }
 
@@ -394,7 +438,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
     for (std::size_t k = 0; k < key.size(); ++k) order[fill[key[k]]++] = static_cast<std::uint32_t>(k);
   };
   std::vector<std::uint32_t> pair_key(pairs.size()), wall_key(wall_contacts.size());
-  for (std::size_t k = 0; k < pairs.size(); ++k) pair_key[k] = pair_group(k);
+  parallel_for(pairs.size(), [&](std::size_t k) { pair_key[k] = pair_group(k); }, kRebuildForkPairs);
   for (std::size_t k = 0; k < wall_contacts.size(); ++k) wall_key[k] = wall_group(k);
   std::vector<std::uint32_t> pair_groups, pairs_by_group, wall_groups, walls_by_group;
   bucket(pair_key, groups, pair_groups, pairs_by_group);
@@ -446,7 +490,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
     for (std::uint32_t m = wall_groups[from]; m < wall_groups[to]; ++m) wall_colour[walls_by_group[m]] += by;
   };
   std::uint32_t region_colours[2] = {0, 0};
-  run_both(pairs.size() >= kRebuildThreshold,
+  run_both(pairs.size() >= kRebuildForkPairs,
            [&] { region_colours[0] = colour_groups(0, per_region); },
            [&] { region_colours[1] = colour_groups(per_region, joining); });
   const std::uint32_t joining_colours = colour_groups(joining, groups);
@@ -462,12 +506,16 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   // a colour); the kernels skip eight pairs at once where none touches, so the pairs touching
   // when the list is built go first.
   std::vector<std::uint32_t> key_offsets, pair_order;
-  for (std::size_t k = 0; k < pairs.size(); ++k)
+  parallel_for(pairs.size(), [&](std::size_t k) {
     pair_key[k] = 2 * pair_colour[k] + (lead && !(*lead)[k] ? 1u : 0u);
+  }, kRebuildForkPairs);
   bucket(pair_key, 2 * first, key_offsets, pair_order);
   colouring.pair_offsets.resize(std::size_t(first) + 1);
   for (std::size_t c = 0; c <= first; ++c) colouring.pair_offsets[c] = key_offsets[2 * c];
   // A new list holds only its identities and history (NeighborList::rebuild): only those move.
+  // On this thread only: arrays the other thread allocated come from its own malloc arena, and
+  // moving half of them there made the million-grain bed's explicit steps 46 % dearer (37.5
+  // against 25.7 ns a grain-step) and its peak 602 against 549 bytes a grain.
   permute_by(pairs.first, pair_order);
   permute_by(pairs.second, pair_order);
   pairs.for_each_history_array([&](auto& v) { permute_by(v, pair_order); });

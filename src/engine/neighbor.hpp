@@ -8,6 +8,7 @@
 
 #include "engine/contacts.hpp"
 #include "engine/grains.hpp"
+#include "engine/vector_isa.hpp"
 #include "engine/walls.hpp"
 
 namespace shearbox {
@@ -45,9 +46,11 @@ class NeighborList {
   // Builds the candidate lists, carrying the history (xi, dashpot forces) of candidates that
   // persist, and colours them. May reorder the grains; returns true if it did. `step` is the
   // world's step count; `went_stale` says the grains' moves called for the build (rather than a
-  // change made by hand), so that the steps the old list lasted set the new skin.
+  // change made by hand), so that the steps the old list lasted set the new skin. The search runs
+  // the loops of `isa` (partner_search.hpp), which this processor must have; every kind finds the
+  // same list.
   bool rebuild(Grains& grains, const Walls& walls, ContactSet& pairs, ContactSet& wall_contacts,
-               Colouring& colouring, std::uint64_t step, bool went_stale);
+               Colouring& colouring, std::uint64_t step, bool went_stale, VectorIsa isa);
 
   std::uint64_t rebuilds() const { return rebuilds_; }
   double skin() const { return skin_; }  // m, of the current list
@@ -83,7 +86,7 @@ class NeighborList {
     std::vector<std::uint32_t> tile;
   };
   Searched search(Grains& grains, const Walls& walls, ContactSet& pairs, ContactSet& wall_contacts,
-                  double r_max) const;
+                  double r_max, VectorIsa isa) const;
 
   NeighborSettings settings_;
   std::vector<Position> grain_ref_;  // grain positions at the last build

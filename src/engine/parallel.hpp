@@ -15,6 +15,11 @@ namespace shearbox {
 // Below this many items a loop runs on one thread: the fork costs more than it saves.
 inline constexpr std::size_t kParallelThreshold = 20000;
 inline constexpr std::size_t kReductionBlock = 4096;
+// A neighbour rebuild's heavier loops over the candidates fork from this many, not
+// kParallelThreshold: the other thread has nothing to do but wait for them, and at 3 000 grains
+// (8 800 candidates) the fork pays (over in.shear2d explicit's 1 108 rebuilds: applying the
+// history 114-120 -> 68-74 ms, the colouring 236-254 -> 202-218 ms).
+inline constexpr std::size_t kRebuildForkPairs = 2048;
 
 // `threshold`: the loop forks from this many items (lower for heavy bodies).
 template <class Body>

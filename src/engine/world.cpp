@@ -60,10 +60,12 @@ World::World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings set
 bool World::team_possible() const { return pairs_.size() >= kPairsParallel && omp_get_max_threads() > 1; }
 bool World::threaded() const { return team_possible() && (two_threads_ || !settings_.adapt_threads); }
 
-const KernelSet& World::kernels() const {
+VectorIsa World::kernel_isa() const {
   const IntegratorSettings& s = settings_.integrator;
-  return kernel_set(s.vector_kernel ? std::min(widest_vector_isa(), s.widest_kernels) : VectorIsa::scalar);
+  return s.vector_kernel ? std::min(widest_vector_isa(), s.widest_kernels) : VectorIsa::scalar;
 }
+
+const KernelSet& World::kernels() const { return kernel_set(kernel_isa()); }
 
 // The grains of region r (Colouring): those below the split, or from it on.
 std::pair<std::size_t, std::size_t> World::region_grains(int r) const {
@@ -175,11 +177,12 @@ void World::rebuild_lists() {
   std::vector<float>().swap(dash_before_n_);
   std::vector<float>().swap(dash_before_t_);
   dash_before_step_ = kNoStep;
-  neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_);
+  neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_, kernel_isa());
   line_up_wall_regions();
   // A pair's law depends only on its grains' materials: found once a list, not every step.
-  for (std::size_t k = 0; k < pairs_.size(); ++k)
+  parallel_for(pairs_.size(), [&](std::size_t k) {
     pairs_.law[k] = std::uint32_t(laws_.index(grains_.material[pairs_.first[k]], grains_.material[pairs_.second[k]]));
+  }, kRebuildForkPairs);
   force_rebuild_ = false;
   list_started_ = std::chrono::steady_clock::now();
   rebuild_seconds_ += std::chrono::duration<double>(list_started_ - started).count();
@@ -354,7 +357,11 @@ void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& c
 // still that step's end velocities.
 void World::complete_step() {
   if (!pairs_pending_) return;
-  for (std::size_t g = 0; g < Colouring::kGroups; ++g) pending_sums_[g] = finish_pairs(int(g));
+  // The two regions' groups share no pair, and each group's sums are its own: the same bits on
+  // one thread or two. Before a rebuild this pass is the other thread's only work.
+  run_both(pairs_.size() >= kRebuildForkPairs, [&] { pending_sums_[0] = finish_pairs(0); },
+           [&] { pending_sums_[1] = finish_pairs(1); });
+  pending_sums_[2] = finish_pairs(2);
   for (const EnergyLedger& part : pending_sums_) ledger_ += part;
   pairs_pending_ = false;
 }

@@ -206,8 +206,10 @@ class World {
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   template <class PairRun, class WallVisit>
   double in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::size_t group);
-  // The widest kernels this processor runs, unless the settings ask for narrower (the same bits).
+  // The widest kernels this processor runs, unless the settings ask for narrower (the same bits),
+  // and their instruction set, which the neighbour search uses too.
   const KernelSet& kernels() const;
+  VectorIsa kernel_isa() const;
 
   Grains grains_;
   Walls walls_;

@@ -169,7 +169,7 @@ TEST(Colouring, ALongListIsBuiltTheSameOnOneThreadAndTwo) {
     omp_set_num_threads(threads);
     Built b{w.grains(), w.pairs(), w.wall_contacts(), {}};
     NeighborList list(w.settings().neighbor);
-    list.rebuild(b.grains, w.walls(), b.pairs, b.walls, b.colouring, 0, false);
+    list.rebuild(b.grains, w.walls(), b.pairs, b.walls, b.colouring, 0, false, widest_vector_isa());
     omp_set_num_threads(omp_get_num_procs());
     return b;
   };
@@ -229,7 +229,7 @@ TEST(Colouring, PairsTouchingAtTheRebuildLeadTheirColour) {
   ASSERT_GT(touching.size(), 500u);
   Colouring c;
   NeighborList list(w.settings().neighbor);
-  list.rebuild(g, w.walls(), pairs, walls, c, 0, false);
+  list.rebuild(g, w.walls(), pairs, walls, c, 0, false, widest_vector_isa());
   std::size_t led = 0, mixed_colours = 0;
   for (std::uint32_t colour = 0; colour < c.colours(); ++colour) {
     bool others = false, touching_seen = false;
