@@ -191,18 +191,19 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
   constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   struct Found {
-    std::vector<std::uint32_t> first, second;
+    std::vector<std::uint32_t> second;
+    std::uint32_t count[kBlock];  // partners of each of the block's grains
   };
   std::vector<Found> found(blocks);
   // A grain's search visits nine cells: worth two threads from a small bed on (4 blocks).
   parallel_for(blocks, [&](std::size_t b) {
     Found& f = found[b];
-    const std::size_t end = std::min(n, (b + 1) * kBlock);
-    for (std::size_t i = b * kBlock; i < end; ++i) {
+    const std::size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+    for (std::size_t i = begin; i < end; ++i) {
       const std::size_t from = f.second.size();
       partners(i, f.second);
       sort_few(f.second.data() + from, f.second.data() + f.second.size());
-      f.first.resize(f.second.size(), static_cast<std::uint32_t>(i));
+      f.count[i - begin] = static_cast<std::uint32_t>(f.second.size() - from);
     }
   }, 4);
   std::vector<std::size_t> offset(blocks + 1, 0);
@@ -210,8 +211,11 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
   set.first.resize(offset.back());
   set.second.resize(offset.back());
   parallel_for(blocks, [&](std::size_t b) {
-    std::copy(found[b].first.begin(), found[b].first.end(), set.first.begin() + std::ptrdiff_t(offset[b]));
-    std::copy(found[b].second.begin(), found[b].second.end(), set.second.begin() + std::ptrdiff_t(offset[b]));
+    const Found& f = found[b];
+    std::copy(f.second.begin(), f.second.end(), set.second.begin() + std::ptrdiff_t(offset[b]));
+    std::uint32_t* first = set.first.data() + offset[b];
+    const std::size_t begin = b * kBlock, end = std::min(n, begin + kBlock);
+    for (std::size_t i = begin; i < end; ++i) first = std::fill_n(first, f.count[i - begin], static_cast<std::uint32_t>(i));
   }, 4);
 }
 
