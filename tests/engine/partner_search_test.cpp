@@ -1,12 +1,15 @@
-// The neighbour search's inner loop (engine/partner_search.hpp): each instruction set finds
-// exactly the partners the definition gives (index above the query's, centres closer than the
-// two radii plus the skin, run by run in item order), and a whole rebuild finds the same list
-// with every kind.
+// The neighbour search (engine/partner_search.hpp, engine/neighbor.cpp): each instruction set's
+// inner loop finds exactly the partners the definition gives (index above the query's, centres
+// closer than the two radii plus the skin, run by run in item order), a whole rebuild finds the
+// same list with every kind, and the wall candidates are exactly those within reach.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
+#include "engine/geometry.hpp"
 #include "engine/neighbor.hpp"
 #include "engine/partner_search.hpp"
 #include "paper_constants.hpp"
@@ -116,6 +119,45 @@ TEST(PartnerSearch, EveryKindBuildsTheSameList) {
     EXPECT_EQ(vector.second, scalar.second) << name_of(isa);
     EXPECT_EQ(vector.xi, scalar.xi) << name_of(isa);
   }
+}
+
+
+// The wall candidates must be exactly the (grain, wall) pairs within the grain's radius plus the
+// skin of the segment, by a search of every grain against every wall, for walls along the edges,
+// across the bed, slanted, and reaching beyond the grains' extent.
+TEST(WallSearch, ExactlyTheGrainsWithinReachOfEachWall) {
+  Walls walls{Wall{.name = "floor", .a = {-0.05, 0}, .b = {0.08, 0}, .material = 1},
+              Wall{.name = "left", .a = {0, -0.01}, .b = {0, 0.2}, .material = 1},
+              Wall{.name = "right", .a = {0.03, 0}, .b = {0.03, 0.05}, .material = 1},
+              Wall{.name = "slant", .a = {0.0, 0.012}, .b = {0.03, 0.004}, .material = 1},
+              Wall{.name = "far", .a = {0.2, 0.2}, .b = {0.3, 0.25}, .material = 1}};
+  Grains g;
+  Random rng(9);
+  add_random_grains(g, walls, {0, 0, 0.03, 0.03}, 700, {kRadius, 0.3}, kDensity, 0, rng);
+  // Grains pushed onto the slanted wall and into the corners, so that many are within reach.
+  for (std::size_t i = 0; i < g.size(); i += 7) g.pos[i].y = 0.012 - 0.008 * g.pos[i].x / 0.03 + 0.3 * g.radius[i];
+  ContactSet pairs, wall_contacts;
+  Colouring colouring;
+  NeighborSettings settings;
+  NeighborList list(settings);
+  list.rebuild(g, walls, pairs, wall_contacts, colouring, 0, false, widest_vector_isa());
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> expected, found;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      const double reach = g.radius[i] + list.skin();
+      if (closest_on_segment({g.pos[i].x, g.pos[i].y}, walls[w].a, walls[w].b).distance2 < reach * reach)
+        expected.emplace_back(g.id[i], static_cast<std::uint32_t>(w));
+    }
+  for (std::size_t k = 0; k < wall_contacts.size(); ++k)
+    found.emplace_back(g.id[wall_contacts.first[k]], wall_contacts.second[k]);
+  std::sort(expected.begin(), expected.end());
+  std::sort(found.begin(), found.end());
+  EXPECT_GT(expected.size(), 60u);
+  EXPECT_EQ(found, expected);
+  // Listed grain by grain, walls ascending.
+  for (std::size_t k = 1; k < wall_contacts.size(); ++k)
+    EXPECT_TRUE(std::pair(wall_contacts.first[k - 1], wall_contacts.second[k - 1]) <
+                std::pair(wall_contacts.first[k], wall_contacts.second[k]));
 }
 
 }  // namespace
