@@ -9,11 +9,14 @@
 
 namespace shearbox {
 
+bool allocator_tuned_by_user() {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  return tunables && std::strstr(tunables, "glibc.malloc.");
+}
+
 bool keep_freed_memory_for_reuse(std::size_t grains) {
 #if defined(__GLIBC__)
-  if (grains >= kReuseBelowGrains) return false;
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  if (tunables && std::strstr(tunables, "glibc.malloc.")) return false;  // the user's own choice
+  if (grains >= kReuseBelowGrains || allocator_tuned_by_user()) return false;
   // The values glibc's own adjustment reaches at most (its largest mapping threshold, and twice
   // it for the trim): blocks up to 32 MB come from the heap and are reused, bigger ones are
   // mapped and given back when freed, and the heap keeps up to 64 MB free.

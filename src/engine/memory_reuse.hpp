@@ -21,4 +21,7 @@ inline constexpr std::size_t kReuseBelowGrains = 500000;
 // For a bed of `grains` grains. Returns whether this call set the allocator's limits.
 bool keep_freed_memory_for_reuse(std::size_t grains);
 
+// True when GLIBC_TUNABLES sets any of glibc's allocator values (the user's own choice).
+bool allocator_tuned_by_user();
+
 }  // namespace shearbox

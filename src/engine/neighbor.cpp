@@ -173,7 +173,8 @@ void apply_history(ContactSet& set, const HistoryIndex& h, std::vector<std::uint
 // Sorts a grain's few partners, which come nearly in order (the grains are stored cell by cell
 // after each reordering): an insertion sort, without std::sort's set-up for a long range.
 void sort_few(std::uint32_t* first, std::uint32_t* last) {
-  for (std::uint32_t* p = first + (first != last); p < last; ++p) {
+  if (first == last) return;
+  for (std::uint32_t* p = first + 1; p < last; ++p) {
     const std::uint32_t v = *p;
     std::uint32_t* q = p;
     for (; q > first && q[-1] > v; --q) *q = q[-1];

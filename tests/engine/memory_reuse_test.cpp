@@ -37,12 +37,6 @@ long faults_to_fill_and_free(std::size_t count, std::size_t bytes) {
   return minor_faults() - before;
 }
 
-// The user's GLIBC_TUNABLES sets some of the allocator's values: then the function leaves it alone.
-bool user_tunes_allocator() {
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  return tunables && std::strstr(tunables, "glibc.malloc.");
-}
-
 #if defined(__SANITIZE_ADDRESS__) || !defined(__GLIBC__)
 #define SHEARBOX_OWN_ALLOCATOR 0
 #else
@@ -51,7 +45,7 @@ bool user_tunes_allocator() {
 
 TEST(MemoryReuse, FreedBlocksAreReusedWithoutFaultingPagesIn) {
   if (!SHEARBOX_OWN_ALLOCATOR) GTEST_SKIP() << "the sanitizer's allocator replaces glibc's";
-  if (user_tunes_allocator()) GTEST_SKIP() << "GLIBC_TUNABLES sets the allocator";
+  if (allocator_tuned_by_user()) GTEST_SKIP() << "GLIBC_TUNABLES sets the allocator";
   ASSERT_TRUE(keep_freed_memory_for_reuse(3000));
   // 8 MB in blocks of 64 KB (a 3 000-grain list's arrays are 30 to 60 KB): 2 048 pages of 4 KB.
   constexpr std::size_t kBlocks = 128, kBytes = 64 * 1024, kPages = kBlocks * kBytes / 4096;
@@ -62,7 +56,7 @@ TEST(MemoryReuse, FreedBlocksAreReusedWithoutFaultingPagesIn) {
 
 TEST(MemoryReuse, BlocksAbove32MegabytesAreStillGivenBack) {
   if (!SHEARBOX_OWN_ALLOCATOR) GTEST_SKIP() << "the sanitizer's allocator replaces glibc's";
-  if (user_tunes_allocator()) GTEST_SKIP() << "GLIBC_TUNABLES sets the allocator";
+  if (allocator_tuned_by_user()) GTEST_SKIP() << "GLIBC_TUNABLES sets the allocator";
   ASSERT_TRUE(keep_freed_memory_for_reuse(3000));
   constexpr std::size_t kBytes = 40u << 20, kPages = kBytes / 4096;  // 10 240 pages
   faults_to_fill_and_free(1, kBytes);
