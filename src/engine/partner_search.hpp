@@ -3,9 +3,9 @@
 // the cell grid's items are the partners of one grain. The grid keeps its grains' positions and
 // radii in item order, so that a run is read as contiguous arrays; the AVX-512 loop takes eight
 // items at a time and packs the partners it finds without a branch per item, where the scalar
-// loop's two branches an item are mispredicted about a third of the time (in.shear2d explicit,
-// one thread: 275 -> 155 us a rebuild for the pair search). Both find the same partners, in the
-// same order, from the same arithmetic.
+// loop takes two branches an item that go either way (in.shear2d explicit, the pair search
+// alternated with the loop it replaced: 269-328 -> 174-220 us a rebuild on one thread, 153-183 ->
+// 106-128 on two). Both find the same partners, in the same order, from the same arithmetic.
 #include <cstddef>
 #include <cstdint>
 

@@ -33,7 +33,8 @@ SHEARBOX_AVX512 inline std::size_t eight_items(const Lanes& q, const GridItems& 
   const __m512d reach = _mm512_add_pd(_mm512_add_pd(q.radius, _mm512_loadu_pd(items.radius + s)), q.skin);
   const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
   const __mmask8 near = _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(above), d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
-  // Packed in a register, then stored whole: a packing store to memory is slow on Zen 4.
+  // Packed in a register, then stored whole: a packing store to memory was slower here (the pair
+  // search 188-190 against 179-183 us a rebuild on one thread).
   _mm512_storeu_si512(out + found, _mm512_maskz_compress_epi32(near, j));
   return found + static_cast<std::size_t>(__builtin_popcount(near));
 }
