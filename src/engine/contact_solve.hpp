@@ -120,6 +120,14 @@ inline FinishedContact finish_touching(const ContactLaw& law, bool sliding, doub
   return c;
 }
 
+// The implicit scheme's extrapolated warm start for one dashpot force d, given the d of the step
+// before (kept in single precision: only the guess depends on it): d + (d - before) where the
+// last step changed d by less than half of it, d elsewhere (World::extrapolate_dashpots()).
+inline double extrapolated_guess(double d, float before) {
+  const double change = d - double(before);
+  return std::abs(change) < 0.5 * std::abs(d) ? d + change : d;
+}
+
 // The spring energy a stretch holds, lost when its contact opens.
 inline double opening_loss(const ContactLaw& law, double xi) { return 0.5 * law.ks * xi * xi; }
 

@@ -15,6 +15,7 @@ struct KernelSet {
   void (*explicit_pairs)(const PairView&, std::size_t begin, std::size_t end);
   // A run's energy lanes count from its own begin (see FinishSums).
   void (*explicit_pairs_fused)(const PairView&, std::size_t begin, std::size_t end, FinishSums&);
+  void (*spring_pairs_fused)(const PairView&, std::size_t begin, std::size_t end, FinishSums&);
   double (*sweep_pairs)(const PairView&, std::size_t begin, std::size_t end);
   void (*finish_pairs)(const PairView&, std::size_t begin, std::size_t end, FinishSums&, const Velocity* end_vel,
                        const Velocity* start_vel);

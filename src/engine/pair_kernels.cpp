@@ -93,21 +93,44 @@ inline void finish_pair(const PairView& p, std::size_t k, std::size_t lane, Fini
   p.xi[k] = c.xi;
 }
 
+// spring_pairs_scalar() for pair k.
+inline void spring_pair(const PairView& p, std::size_t k) {
+  PairGeometry g;
+  if (!pair_geometry(p, k, g)) return;
+  const std::uint32_t i = p.i[k], j = p.j[k];
+  const ContactFrame& f = g.frame;
+  const double w_n = g.qi.mass + g.qj.mass;
+  const double w_t = w_n + f.arm_i * f.arm_i * g.qi.inertia + f.arm_j * f.arm_j * g.qj.inertia;
+  const ImplicitGains gains = implicit_gains(p.laws[p.law[k]], w_n, w_t, p.dt);
+  p.gain_n[k] = gains.gain_n, p.gain_t[k] = gains.gain_t;
+  if (!p.warm_start) p.dash_n[k] = p.dash_t[k] = 0.0;
+  apply_impulse(f, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
+                g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
+}
+
+// Pair k's dashpot forces kept for the next step, and with p.extrapolate replaced by the guess.
+inline void keep_dashpots(const PairView& p, std::size_t k) {
+  const double n = p.dash_n[k], t = p.dash_t[k];
+  if (p.extrapolate) {
+    p.dash_n[k] = extrapolated_guess(n, p.before_n[k]);
+    p.dash_t[k] = extrapolated_guess(t, p.before_t[k]);
+  }
+  p.before_n[k] = float(n);
+  p.before_t[k] = float(t);
+}
+
 }  // namespace
 
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
-  PairGeometry g;
+  for (std::size_t k = begin; k < end; ++k) spring_pair(p, k);
+}
+
+void spring_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin,
+                               FinishSums& sums) {
   for (std::size_t k = begin; k < end; ++k) {
-    if (!pair_geometry(p, k, g)) continue;
-    const std::uint32_t i = p.i[k], j = p.j[k];
-    const ContactFrame& f = g.frame;
-    const double w_n = g.qi.mass + g.qj.mass;
-    const double w_t = w_n + f.arm_i * f.arm_i * g.qi.inertia + f.arm_j * f.arm_j * g.qj.inertia;
-    const ImplicitGains gains = implicit_gains(p.laws[p.law[k]], w_n, w_t, p.dt);
-    p.gain_n[k] = gains.gain_n, p.gain_t[k] = gains.gain_t;
-    if (!p.warm_start) p.dash_n[k] = p.dash_t[k] = 0.0;
-    apply_impulse(f, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
-                  g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
+    finish_pair(p, k, (k - origin) & 7u, sums, p.vel_start, p.vel_before);
+    if (p.before_n) keep_dashpots(p, k);
+    spring_pair(p, k);
   }
 }
 

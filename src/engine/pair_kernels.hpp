@@ -48,6 +48,13 @@ struct PairView {
   const Position* pos;
   Velocity* vel;
   const Velocity* vel_start;  // velocities at the step's start, before gravity (explicit scheme)
+  // The implicit scheme's fused spring pass: the starting velocities of the step it finishes (its
+  // end velocities are vel_start), and, when set, where each pair's dashpot forces are kept for
+  // the next step's warm start (extrapolate: this step starts from the extrapolated guess).
+  const Velocity* vel_before = nullptr;
+  float* before_n = nullptr;
+  float* before_t = nullptr;
+  bool extrapolate = false;
   // The explicit scheme keeps each contact's relative velocity at the step's start (the
   // finishing pass needs it) in the arrays where the implicit scheme keeps its gains.
   double* start_approach;
@@ -117,5 +124,15 @@ void explicit_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size
                                  FinishSums& sums);
 void explicit_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
 void explicit_pairs_fused_avx2(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
+
+// The implicit scheme's spring pass with the last step's finishing pass folded in: for each pair
+// of [begin, end), first the finish of the last step (end velocities vel_start, starting ones
+// vel_before), then, with before_n set, its dashpot forces kept and (extrapolate) replaced by the
+// extrapolated guess (World::extrapolate_dashpots()), then this step's spring pass. The same bits
+// as finish_pairs_*, the extrapolation and spring_pairs_* one after the other, in one visit.
+void spring_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size_t end, std::size_t origin,
+                               FinishSums& sums);
+void spring_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
+void spring_pairs_fused_avx2(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums);
 
 }  // namespace shearbox

@@ -245,11 +245,10 @@ KERNEL Relative4 relative4(const Velocities4& a, const Velocities4& b, V4 nx, V4
   return {add(mul(dvx, nx), mul(dvy, ny)), add(add(add(mul(neg(dvx), ny), mul(dvy, nx)), mul(a.w, arm_i)), mul(b.w, arm_j))};
 }
 
-// spring_pairs_scalar() for the four pairs from k.
-KERNEL void springs4(const PairView& p, std::size_t k) {
+// spring_pairs_scalar() for the four pairs from k, given their laws and stretches.
+KERNEL void springs4(const PairView& p, std::size_t k, const Laws4& law, V4 xi) {
   const V4 dt = set1(p.dt), zero = _mm256_setzero_pd(), one = set1(1.0);
-  const Laws4 law = laws_of(p, k);
-  const Geometry4 g = pair_geometry(p, k, law, load(p.xi + k));
+  const Geometry4 g = pair_geometry(p, k, law, xi);
   const M4 m = g.m;
   if (bits(m) == 0) return;
   const Inertia4& q = g.q;
@@ -389,6 +388,32 @@ KERNEL void fused4(const PairView& p, std::size_t k, Sums4& sums) {
   explicit4(p, k, law, xi, a, b);
 }
 
+// keep_dashpots() of pair_kernels.cpp for one of the two forces of the four pairs from k
+// (extrapolated_guess() lane by lane).
+KERNEL void keep_dashpots4(double* dash, float* before, bool extrapolate) {
+  const V4 d = load(dash);
+  if (extrapolate) {
+    const V4 change = sub(d, _mm256_cvtps_pd(_mm_loadu_ps(before)));
+    store(dash, add_masked(compare<_CMP_LT_OQ>(abs(change), mul(set1(0.5), abs(d))), d, change));
+  }
+  _mm_storeu_ps(before, _mm256_cvtpd_ps(d));
+}
+
+// The implicit scheme's fused spring pass for the four pairs from k: the last step's finish (its
+// end velocities are this step's starting ones), the dashpot forces kept, this step's springs.
+KERNEL void fused_springs4(const PairView& p, std::size_t k, Sums4& sums) {
+  const Laws4 law = laws_of(p, k);
+  const V4 xi = finish4(p, k, law, sums, load_velocities(p.vel_start, p.i + k), load_velocities(p.vel_start, p.j + k),
+                        p.vel_before);
+  if (p.before_n) {
+    keep_dashpots4(p.dash_n + k, p.before_n + k, p.extrapolate);
+    keep_dashpots4(p.dash_t + k, p.before_t + k, p.extrapolate);
+  }
+  springs4(p, k, law, xi);
+}
+
+KERNEL void spring_block(const PairView& p, std::size_t k) { springs4(p, k, laws_of(p, k), load(p.xi + k)); }
+
 KERNEL void explicit_block(const PairView& p, std::size_t k) {
   explicit4(p, k, laws_of(p, k), load(p.xi + k), load_velocities(p.vel_start, p.i + k),
             load_velocities(p.vel_start, p.j + k));
@@ -447,11 +472,24 @@ SHEARBOX_AVX2 void spring_pairs_avx2(const PairView& p, std::size_t begin, std::
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
     if (p.prefetch) prefetch_geometry_pass(p, k, p.gain_n, p.gain_t);
-    springs4(p, k);
-    springs4(p, k + 4);
+    spring_block(p, k);
+    spring_block(p, k + 4);
   }
-  if (k + 4 <= end) springs4(p, k), k += 4;
+  if (k + 4 <= end) spring_block(p, k), k += 4;
   spring_pairs_scalar(p, k, end);
+}
+
+SHEARBOX_AVX2 void spring_pairs_fused_avx2(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums) {
+  LaneSums lanes = load_sums(sums);
+  std::size_t k = begin;
+  for (; k + 8 <= end; k += 8) {
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.gain_n, p.gain_t);
+    fused_springs4(p, k, lanes.low);
+    fused_springs4(p, k + 4, lanes.high);
+  }
+  if (k + 4 <= end) fused_springs4(p, k, lanes.low), k += 4;
+  store_sums(sums, lanes);
+  spring_pairs_fused_scalar(p, k, end, begin, sums);
 }
 
 SHEARBOX_AVX2 void explicit_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end) {

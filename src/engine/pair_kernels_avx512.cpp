@@ -215,39 +215,44 @@ SHEARBOX_AVX512 inline __m512d copysign(__m512d magnitude, __m512d sign_of) {
 // The laws of the eight pairs from k.
 SHEARBOX_AVX512 inline Laws8 laws_of(const PairView& p, std::size_t k) { return load_laws(p.laws, load_u32(p.law + k), 0xff); }
 
+// spring_pairs_scalar() for the eight pairs from k, given their laws and stretches.
+SHEARBOX_AVX512 __attribute__((always_inline)) inline void springs8(const PairView& p, std::size_t k, const Laws8& law,
+                                                                    __m512d xi) {
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const Geometry8 g = pair_geometry(p, k, law, xi);
+  const __mmask8 m = g.m;
+  if (m == 0) return;
+  const Inertia8& q = g.q;
+  const __m512d w_n = _mm512_add_pd(q.im, q.jm);
+  const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(g.arm_i, g.arm_i), q.ii)),
+                                    _mm512_mul_pd(_mm512_mul_pd(g.arm_j, g.arm_j), q.ji));
+  // implicit_gains()
+  const __m512d gain_n = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, law.eta_n), w_n)));
+  const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, law.eta_s), w_t)));
+  _mm512_mask_storeu_pd(p.gain_n + k, m, gain_n);
+  _mm512_mask_storeu_pd(p.gain_t + k, m, gain_t);
+  __m512d dn = zero, dt0 = zero;
+  if (p.warm_start) {
+    dn = _mm512_loadu_pd(p.dash_n + k);
+    dt0 = _mm512_loadu_pd(p.dash_t + k);
+  } else {
+    _mm512_mask_storeu_pd(p.dash_n + k, m, zero);
+    _mm512_mask_storeu_pd(p.dash_t + k, m, zero);
+  }
+  Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
+  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, q, _mm512_add_pd(g.spring_n, dn),
+              _mm512_add_pd(g.spring_t, dt0));
+  store_velocities(p.vel, p.i + k, m, a);
+  store_velocities(p.vel, p.j + k, m, b);
+}
+
 }  // namespace
 
 SHEARBOX_AVX512 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
-  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
     if (p.prefetch) prefetch_geometry_pass(p, k, p.gain_n, p.gain_t);
-    const Laws8 law = laws_of(p, k);
-    const Geometry8 g = pair_geometry(p, k, law, _mm512_loadu_pd(p.xi + k));
-    const __mmask8 m = g.m;
-    if (m == 0) continue;
-    const Inertia8& q = g.q;
-    const __m512d w_n = _mm512_add_pd(q.im, q.jm);
-    const __m512d w_t = _mm512_add_pd(_mm512_add_pd(w_n, _mm512_mul_pd(_mm512_mul_pd(g.arm_i, g.arm_i), q.ii)),
-                                      _mm512_mul_pd(_mm512_mul_pd(g.arm_j, g.arm_j), q.ji));
-    // implicit_gains()
-    const __m512d gain_n = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, law.eta_n), w_n)));
-    const __m512d gain_t = _mm512_div_pd(one, _mm512_add_pd(one, _mm512_mul_pd(_mm512_mul_pd(dt, law.eta_s), w_t)));
-    _mm512_mask_storeu_pd(p.gain_n + k, m, gain_n);
-    _mm512_mask_storeu_pd(p.gain_t + k, m, gain_t);
-    __m512d dn = zero, dt0 = zero;
-    if (p.warm_start) {
-      dn = _mm512_loadu_pd(p.dash_n + k);
-      dt0 = _mm512_loadu_pd(p.dash_t + k);
-    } else {
-      _mm512_mask_storeu_pd(p.dash_n + k, m, zero);
-      _mm512_mask_storeu_pd(p.dash_t + k, m, zero);
-    }
-    Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-    add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, q, _mm512_add_pd(g.spring_n, dn),
-                _mm512_add_pd(g.spring_t, dt0));
-    store_velocities(p.vel, p.i + k, m, a);
-    store_velocities(p.vel, p.j + k, m, b);
+    springs8(p, k, laws_of(p, k), _mm512_loadu_pd(p.xi + k));
   }
   spring_pairs_scalar(p, k, end);
 }
@@ -383,6 +388,42 @@ SHEARBOX_AVX512 void explicit_pairs_fused_avx512(const PairView& p, std::size_t 
   }
   store_sums(sums, lanes);
   explicit_pairs_fused_scalar(p, k, end, begin, sums);
+}
+
+namespace {
+
+// keep_dashpots() of pair_kernels.cpp for one of the two forces of the eight pairs from k
+// (extrapolated_guess() lane by lane).
+SHEARBOX_AVX512 inline void keep_dashpots8(double* dash, float* before, bool extrapolate) {
+  const __m512d d = _mm512_loadu_pd(dash);
+  if (extrapolate) {
+    const __m512d sign = _mm512_set1_pd(-0.0);
+    const __m512d change = _mm512_sub_pd(d, _mm512_cvtps_pd(_mm256_loadu_ps(before)));
+    const __mmask8 smooth = _mm512_cmp_pd_mask(_mm512_andnot_pd(sign, change),
+                                               _mm512_mul_pd(_mm512_set1_pd(0.5), _mm512_andnot_pd(sign, d)), _CMP_LT_OQ);
+    _mm512_storeu_pd(dash, _mm512_mask_add_pd(d, smooth, d, change));
+  }
+  _mm256_storeu_ps(before, _mm512_cvtpd_ps(d));
+}
+
+}  // namespace
+
+SHEARBOX_AVX512 void spring_pairs_fused_avx512(const PairView& p, std::size_t begin, std::size_t end, FinishSums& sums) {
+  Sums8 lanes = load_sums(sums);
+  std::size_t k = begin;
+  for (; k + 8 <= end; k += 8) {
+    if (p.prefetch) prefetch_geometry_pass(p, k, p.gain_n, p.gain_t);
+    const Laws8 law = laws_of(p, k);
+    const __m512d xi = finish8(p, k, law, lanes, load_velocities(p.vel_start, p.i + k),
+                               load_velocities(p.vel_start, p.j + k), p.vel_before);
+    if (p.before_n) {
+      keep_dashpots8(p.dash_n + k, p.before_n + k, p.extrapolate);
+      keep_dashpots8(p.dash_t + k, p.before_t + k, p.extrapolate);
+    }
+    springs8(p, k, law, xi);
+  }
+  store_sums(sums, lanes);
+  spring_pairs_fused_scalar(p, k, end, begin, sums);
 }
 
 SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {

@@ -221,9 +221,10 @@ void World::choose_threads() {
 }
 
 void World::begin_step(bool complete) {
+  if (pairs_pending_ && settings_.integrator.scheme == Scheme::implicit_dashpots) vel_old_.swap(vel_before_);
   vel_old_.resize(grains_.size());
   refresh_wall_views();
-  finish_pairs_now_ = complete || settings_.integrator.scheme == Scheme::implicit_dashpots;
+  finish_pairs_now_ = complete;
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) ++team_step_;
   const IntegratorSettings& integ = settings_.integrator;
@@ -513,18 +514,33 @@ double World::drop_duplicate_wall_ends(std::size_t from, std::size_t m) {
 
 // The implicit scheme's first pass: pair geometry at x_n, computed here colour by colour, and the
 // explicit springs (with the warm-started dashpot forces) of every contact: v* = v_n + dt M^-1 (F_spring + F_gravity).
+// When the last step left its pairs' finish pending, each pair is finished first in the same
+// visit (its end velocities are this step's v_n, its starting ones vel_before_), into that
+// step's sums, group by group, and its dashpot forces kept for the warm start there.
 void World::apply_springs(bool team) {
-  if (keep_dash_before_) {  // each thread its own groups, before its spring pass visits them
+  const bool fused = pairs_pending_;
+  if (keep_dash_before_ && !fused) {  // each thread its own groups, before its spring pass visits them
     const int t = team ? omp_get_thread_num() : 0;
     if (!team || t == 0) extrapolate_dashpots(0), extrapolate_dashpots(2);
     if (!team || t == 1) extrapolate_dashpots(1);
   }
   const double dt = settings_.dt;
   Grains& g = grains_;
-  const PairView view = PairView::of(pairs_, grains_, laws_, dt, settings_.integrator.warm_start);
+  PairView view = PairView::of(pairs_, grains_, laws_, dt, settings_.integrator.warm_start, vel_old_.data());
+  if (fused) {
+    view.vel_before = vel_before_.data();
+    if (keep_dash_before_) {
+      view.before_n = dash_before_n_.data(), view.before_t = dash_before_t_.data();
+      view.extrapolate = extrapolate_now_;
+    }
+  }
   const KernelSet& kernels = this->kernels();
-  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
-    kernels.spring_pairs(view, begin, end);
+  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
+    if (fused) {
+      kernels.spring_pairs_fused(view, begin, end, fused_sums_[group]);
+    } else {
+      kernels.spring_pairs(view, begin, end);
+    }
     return 0.0;
   };
   ContactSet& w = wall_contacts_;
@@ -580,9 +596,8 @@ void World::extrapolate_dashpots(int group) {
   for (; k < end; ++k) {
     const double n = dash_n[k], t = dash_t[k];
     if (extrapolate_now_) {
-      const double change_n = n - double(before_n[k]), change_t = t - double(before_t[k]);
-      dash_n[k] = std::abs(change_n) < 0.5 * std::abs(n) ? n + change_n : n;
-      dash_t[k] = std::abs(change_t) < 0.5 * std::abs(t) ? t + change_t : t;
+      dash_n[k] = extrapolated_guess(n, before_n[k]);
+      dash_t[k] = extrapolated_guess(t, before_t[k]);
     }
     before_n[k] = float(n);
     before_t[k] = float(t);

@@ -80,11 +80,11 @@ class World {
  public:
   World(Grains grains, Walls walls, ContactLawTable laws, WorldSettings settings);
 
-  // One step. With complete = false the explicit scheme leaves the pairs' finishing pass (their
-  // new stretches and energy terms) to the next step's contact pass, which does it in the same
-  // visit of each pair, to the same bits; until then ledger(), elastic_energy() and the stretches
-  // lag this step. Positions, velocities, forces and the walls' loads never lag. The implicit
-  // scheme always completes.
+  // One step. With complete = false the step leaves the pairs' finishing pass (their new
+  // stretches and energy terms) to the next step's contact pass (the explicit pass, or the
+  // implicit scheme's spring pass), which does it in the same visit of each pair, to the same
+  // bits; until then ledger(), elastic_energy() and the stretches lag this step. Positions,
+  // velocities, forces and the walls' loads never lag.
   void step(bool complete = true);
   // `steps` steps, each one's finish folded into the next; complete after the last.
   void run(std::uint64_t steps);
@@ -234,7 +234,8 @@ class World {
   // region's wall contacts put on the walls (summed after the step).
   std::array<OnItsOwnLine<EnergyLedger>, 5> step_sums_;
   // A step whose pairs' finish is pending: its terms wait in pending_sums_ (the walls' at once, the
-  // pairs' from the next step's contact pass, which sums them group by group in fused_sums_).
+  // pairs' from the next step's contact pass, the explicit pass or the implicit spring pass, which
+  // sums them group by group in fused_sums_).
   bool finish_pairs_now_ = true;
   bool pairs_pending_ = false;
   std::array<EnergyLedger, 5> pending_sums_;
@@ -264,6 +265,10 @@ class World {
   std::uint64_t list_first_step_ = 0;
   double rebuild_seconds_ = 0.0;
   std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
+  // The implicit scheme's v_(n-1) while step n-1's finish is pending: its spring pass finishes
+  // each pair first, which needs the starting velocities of the step it finishes (the explicit
+  // pass keeps each pair's instead). Swapped with vel_old_, never copied.
+  std::vector<Velocity> vel_before_;
   // The extrapolated warm start (IntegratorSettings::extrapolate_warm_start): each pair's dashpot
   // forces as the step before the last left them, kept by the spring pass of step
   // dash_before_step_ (kNoStep when none has kept them on this list: a rebuild gives them back).

@@ -127,21 +127,34 @@ TEST(ImpulseLog, LoggedImpulsesAddedAfterGiveTheBitsOfTheVectorPass) {
 }
 
 // Both schemes' passes in the order a step runs them, on the bed from pair `begin` on (so that a
-// run need not start on a whole vector): the implicit scheme's spring pass, three sweeps and its
-// finish; the explicit scheme's plain pass, two fused passes and its finish. Returns what the
-// sweeps and the finishing passes summed.
+// run need not start on a whole vector): the implicit scheme's spring pass and three sweeps, two
+// steps of a fused spring pass (the last step's finish, the dashpot forces kept, then
+// extrapolated) and a sweep, and its finish; the explicit scheme's plain pass, two fused passes
+// and its finish. Returns what the sweeps and the finishing passes summed, and the kept forces.
 struct PassResults {
-  double largest[3];
+  double largest[5];
   FinishSums implicit_sums, explicit_sums;
+  std::vector<float> before_n, before_t;
 };
 PassResults both_schemes(Bed& implicit_bed, Bed& explicit_bed, const KernelSet& kernels, std::size_t begin) {
   const ContactLawTable t = laws();
   PassResults r{};
   const std::size_t n = implicit_bed.pairs.size();
-  const std::vector<Velocity> start = implicit_bed.grains.vel;
+  std::vector<Velocity> start = implicit_bed.grains.vel;
   PairView v = PairView::of(implicit_bed.pairs, implicit_bed.grains, t, kDt, true);
   kernels.spring_pairs(v, begin, n);
-  for (double& largest : r.largest) largest = kernels.sweep_pairs(v, begin, n);
+  for (int k = 0; k < 3; ++k) r.largest[k] = kernels.sweep_pairs(v, begin, n);
+  r.before_n.assign(n, 0.5f), r.before_t.assign(n, -0.25f);
+  for (int step = 1; step < 3; ++step) {
+    const std::vector<Velocity> step_start = implicit_bed.grains.vel;
+    PairView fused = PairView::of(implicit_bed.pairs, implicit_bed.grains, t, kDt, true, step_start.data());
+    fused.vel_before = start.data();
+    fused.before_n = r.before_n.data(), fused.before_t = r.before_t.data();
+    fused.extrapolate = step == 2;
+    kernels.spring_pairs_fused(fused, begin, n, r.implicit_sums);
+    r.largest[2 + step] = kernels.sweep_pairs(v, begin, n);
+    start = step_start;
+  }
   kernels.finish_pairs(v, begin, n, r.implicit_sums, implicit_bed.grains.vel.data(), start.data());
   for (int step = 0; step < 3; ++step) {
     const std::vector<Velocity> step_start = explicit_bed.grains.vel;
@@ -167,9 +180,13 @@ TEST(PairKernels, EveryVectorPassGivesTheScalarBits) {
       const PassResults v = both_schemes(vi, ve, kernel_set(isa), begin);
       expect_same_bed(si, vi);
       expect_same_bed(se, ve);
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(s.largest[k], v.largest[k]);
+      for (int k = 0; k < 5; ++k) EXPECT_EQ(s.largest[k], v.largest[k]);
       EXPECT_GT(s.largest[0], 0.0);
+      EXPECT_GT(s.largest[4], 0.0);
+      EXPECT_TRUE(same_bytes(s.before_n, v.before_n));
+      EXPECT_TRUE(same_bytes(s.before_t, v.before_t));
       EXPECT_EQ(0, std::memcmp(&s.implicit_sums, &v.implicit_sums, sizeof(FinishSums)));
+      EXPECT_GT(s.implicit_sums.total().dissipated(), 0.0);
       EXPECT_EQ(0, std::memcmp(&s.explicit_sums, &v.explicit_sums, sizeof(FinishSums)));
       EXPECT_GT(s.explicit_sums.total().dissipated(), 0.0);
       std::size_t touching = 0;

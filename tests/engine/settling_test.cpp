@@ -417,33 +417,50 @@ TEST(Determinism, ExplicitVectorKernelGivesTheScalarLoopsBits) {
   }
 }
 
-// World::run folds each step's finishing pass into the next step's contact pass (explicit
-// scheme); stepping one complete step at a time must give the same bits, ledger and stretches
-// included, with the vector kernels and with the scalar loops.
+// World::run folds each step's finishing pass into the next step's contact pass (the explicit
+// pass, or the implicit scheme's spring pass, with or without the extrapolated warm start);
+// stepping one complete step at a time must give the same bits, ledger and stretches included,
+// with the vector kernels and with the scalar loops.
+struct FoldCase {
+  Scheme scheme;
+  bool warm_start, extrapolate;
+  int steps;  // a block of steps: the explicit scheme's step is ten times shorter
+};
 TEST(Determinism, FoldedFinishGivesTheBitsOfCompleteSteps) {
-  for (bool vector : {true, false}) {
-    World folded = mixed_bed(Scheme::explicit_euler), stepped = mixed_bed(Scheme::explicit_euler);
-    for (World* w : {&folded, &stepped}) {
-      IntegratorSettings s = w->settings().integrator;
-      s.vector_kernel = vector;
-      w->set_integrator(s);
+  const FoldCase cases[] = {{Scheme::explicit_euler, false, false, 2500},
+                            {Scheme::implicit_dashpots, true, true, 500},
+                            {Scheme::implicit_dashpots, true, false, 500},
+                            {Scheme::implicit_dashpots, false, false, 500}};
+  for (const FoldCase& c : cases) {
+    for (bool vector : {true, false}) {
+      SCOPED_TRACE(std::string(c.scheme == Scheme::explicit_euler ? "explicit" : "implicit") + " warm start " +
+                   std::to_string(c.warm_start) + " extrapolated " + std::to_string(c.extrapolate) + " vector " +
+                   std::to_string(vector));
+      World folded = mixed_bed(c.scheme), stepped = mixed_bed(c.scheme);
+      for (World* w : {&folded, &stepped}) {
+        IntegratorSettings s = w->settings().integrator;
+        s.vector_kernel = vector;
+        if (c.scheme == Scheme::implicit_dashpots) s.warm_start = c.warm_start, s.extrapolate_warm_start = c.extrapolate;
+        w->set_integrator(s);
+      }
+      std::uint64_t rebuilds_between = 0;
+      for (int block = 0; block < 4; ++block) {
+        const std::uint64_t before = folded.neighbor_list().rebuilds();
+        folded.run(std::uint64_t(c.steps));
+        for (int k = 0; k < c.steps; ++k) stepped.step();
+        rebuilds_between += folded.neighbor_list().rebuilds() - before;
+        EXPECT_TRUE(folded.step_complete());
+      }
+      EXPECT_GT(rebuilds_between, 0u);  // a rebuild completed a pending step on the way
+      const Grains &a = folded.grains(), &b = stepped.grains();
+      EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position)));
+      EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity)));
+      EXPECT_TRUE(same_ledger(folded.ledger(), stepped.ledger()));
+      ASSERT_EQ(folded.pairs().size(), stepped.pairs().size());
+      EXPECT_EQ(folded.pairs().xi, stepped.pairs().xi);
+      EXPECT_EQ(folded.pairs().dash_n, stepped.pairs().dash_n);
+      EXPECT_GT(folded.ledger().dissipated(), 0.0);
     }
-    std::uint64_t rebuilds_between = 0;
-    for (int block = 0; block < 4; ++block) {
-      const std::uint64_t before = folded.neighbor_list().rebuilds();
-      folded.run(2500);
-      for (int k = 0; k < 2500; ++k) stepped.step();
-      rebuilds_between += folded.neighbor_list().rebuilds() - before;
-      EXPECT_TRUE(folded.step_complete());
-    }
-    EXPECT_GT(rebuilds_between, 0u);  // a rebuild completed a pending step on the way
-    const Grains &a = folded.grains(), &b = stepped.grains();
-    EXPECT_EQ(0, std::memcmp(a.pos.data(), b.pos.data(), a.size() * sizeof(Position))) << "vector " << vector;
-    EXPECT_EQ(0, std::memcmp(a.vel.data(), b.vel.data(), a.size() * sizeof(Velocity))) << "vector " << vector;
-    EXPECT_TRUE(same_ledger(folded.ledger(), stepped.ledger())) << "vector " << vector;
-    ASSERT_EQ(folded.pairs().size(), stepped.pairs().size());
-    EXPECT_EQ(folded.pairs().xi, stepped.pairs().xi) << "vector " << vector;
-    EXPECT_GT(folded.ledger().dissipated(), 0.0);
   }
 }
 
