@@ -173,9 +173,12 @@ void World::rebuild_lists() {
   choose_threads();
   const OneThreadWhile alone(settings_.adapt_threads && !two_threads_);
   complete_step();  // the pending finish needs the list it was computed on
-  // The kept dashpot forces belong to the old list: given back before the rebuild's own peak.
+  // The kept dashpot forces belong to the old list, and the last step's velocities are not
+  // needed until a step is pending again (on a big list, never): given back before the
+  // rebuild's own peak.
   std::vector<float>().swap(dash_before_n_);
   std::vector<float>().swap(dash_before_t_);
+  std::vector<Velocity>().swap(vel_before_);
   dash_before_step_ = kNoStep;
   neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_, kernel_isa());
   line_up_wall_regions();
@@ -221,14 +224,18 @@ void World::choose_threads() {
 }
 
 void World::begin_step(bool complete) {
-  if (pairs_pending_ && settings_.integrator.scheme == Scheme::implicit_dashpots) vel_old_.swap(vel_before_);
+  const bool implicit = settings_.integrator.scheme == Scheme::implicit_dashpots;
+  if (pairs_pending_ && implicit) vel_old_.swap(vel_before_);
   vel_old_.resize(grains_.size());
   refresh_wall_views();
-  finish_pairs_now_ = complete;
+  // The implicit scheme folds its finish into the next step only on a list that the caches hold
+  // (kPrefetchPairs): on a bigger one its sweeps are most of the step and the fold gained nothing
+  // measurable, while the velocities it keeps (vel_before_) raised the peak by 24 bytes a grain.
+  finish_pairs_now_ = complete || (implicit && pairs_.size() >= kPrefetchPairs);
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) ++team_step_;
   const IntegratorSettings& integ = settings_.integrator;
-  keep_dash_before_ = integ.scheme == Scheme::implicit_dashpots && integ.warm_start && integ.extrapolate_warm_start;
+  keep_dash_before_ = implicit && integ.warm_start && integ.extrapolate_warm_start;
   extrapolate_now_ = keep_dash_before_ && dash_before_step_ != kNoStep && dash_before_step_ + 1 == step_count_;
   if (keep_dash_before_) {
     dash_before_n_.resize(pairs_.size());
