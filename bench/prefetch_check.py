@@ -17,7 +17,7 @@ import sys
 
 from instruction_mix import compiled_functions
 
-PASS_NAMES = ("spring_pairs", "explicit_pairs", "explicit_pairs_fused", "sweep_pairs", "finish_pairs")
+PASS_NAMES = ("spring_pairs", "spring_pairs_fused", "explicit_pairs", "explicit_pairs_fused", "sweep_pairs", "finish_pairs")
 PASSES = [f"{name}_{isa}" for isa in ("avx2", "avx512") for name in PASS_NAMES]
 
 
