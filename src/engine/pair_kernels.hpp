@@ -1,8 +1,9 @@
 #pragma once
 // The hot loops of a step over a run of one colour's grain pairs: the implicit scheme's spring
 // pass (contact geometry at x_n, springs and warm-started dashpot forces as impulses) and its
-// Gauss-Seidel sweep of the dashpots; the explicit scheme's one pass (with, when the last step
-// left it, that step's finish folded in); and the finishing pass of both. No grain appears twice
+// Gauss-Seidel sweep of the dashpots; the explicit scheme's one pass; and the finishing pass of
+// both, which the spring pass and the explicit pass also do first, folded in, when the last step
+// left it to them. No grain appears twice
 // in a colour, so the pairs of a run are independent and may be handled eight or four at a time;
 // the vector kernels (AVX-512 eight at a time, AVX2 four, the widest the processor has; see
 // KernelSet) repeat the scalar arithmetic of contact_solve.hpp operation for operation and give
