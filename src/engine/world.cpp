@@ -87,9 +87,15 @@ std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
 // Visits every candidate in the fixed colour order (Colouring): group by group, and within a
 // colour its pairs (handed to pair_run(begin, end, group)) then its wall contacts (one by one to
 // wall_visit(k)). In a team, threads 0 and 1 take the two regions at once (they share no grain)
-// and, after a barrier, thread 0 the group joining them; the caller puts a barrier after. Alone,
+// and, after a barrier, thread 1 the group joining them; the caller puts a barrier after. Alone,
 // one thread runs it all. Either way the result is the same to the bit. Returns the largest value
 // this thread's visits returned.
+// Thread 1, not thread 0, because the joining pairs then write region 1's boundary grains and the
+// start of the joining group's part of each array from the core that writes the rest of them
+// at every sweep: in.shear2d implicit took 5.68 to 5.83 s against 5.87 to 5.91 s with thread 0
+// (alternated; region 1's passes 9.8 to 10.1 against 9.9 to 10.0 billion ticks, the joining
+// pairs' 0.59 against 0.68), the paper run 9.23 and 9.35 s against 9.44 and 9.85 s
+// (docs/performance.md, item 51).
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
@@ -101,7 +107,7 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
   const int t = omp_get_thread_num();
   if (t < 2) largest = in_group_order(pair_run, wall_visit, std::size_t(t));
   team_barrier_.wait(t);
-  if (t == 0) largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));
+  if (t == 1) largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));
   return largest;
 }
 
@@ -120,7 +126,7 @@ double World::in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::si
 // One step (see world.hpp). With two threads or more and a bed large enough to pay for it, the
 // whole step is one parallel region in which threads 0 and 1 own the two regions of grains, their
 // pairs and their wall contacts through every pass, so that a region's data stay in its core's
-// cache; the pairs joining the regions fall to thread 0 between barriers (run() keeps one region
+// cache; the pairs joining the regions fall to thread 1 between barriers (run() keeps one region
 // over many steps). Every sum is taken region by region and added in a fixed order: the result
 // does not depend on the number of threads.
 void World::step(bool complete) {
@@ -232,6 +238,7 @@ void World::begin_step(bool complete) {
   // (kPrefetchPairs): on a bigger one its sweeps are most of the step and the fold gained nothing
   // measurable, while the velocities it keeps (vel_before_) raised the peak by 24 bytes a grain.
   finish_pairs_now_ = complete || (implicit && pairs_.size() >= kPrefetchPairs);
+  joining_thread_ = !implicit && !finish_pairs_now_ ? 0 : 1;  // as step_passes() shares the work
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) ++team_step_;
   const IntegratorSettings& integ = settings_.integrator;
@@ -414,20 +421,23 @@ void World::step_passes(bool team) {
   each_region([&](int r) {
     if (finish_pairs_now_) step_sums_[std::size_t(r)].value = finish_pairs(r);
     finish_walls(r);
-    if (r == 0 && finish_pairs_now_) step_sums_[2].value = finish_pairs(2);
+    if (r == 1 && finish_pairs_now_) step_sums_[2].value = finish_pairs(2);  // as in_colour_order()
     drift(r);
   });
 }
 
-// The step's sums that region r's thread adds to (its groups' and its wall contacts'; region 0's
-// thread also the joining group's), zeroed by that thread: zeroed by thread 0 for both, a line
-// would pass to the other core and back at every step.
+// The step's sums that region r's thread adds to (its groups' and its wall contacts'; region 1's
+// thread also the joining group's finish, region 0's thread the explicit pass's logged visit of
+// the joining pairs), zeroed by that thread: zeroed by thread 0 for both, a line would pass to
+// the other core and back at every step. (The implicit spring pass's fused finish of the joining
+// pairs, on thread 1, adds to fused_sums_[2] once a step.)
 void World::zero_sums(int region) {
   const auto r = std::size_t(region);
   step_sums_[r].value = {};
   step_sums_[3 + r].value = {};
   fused_sums_[r] = {};
-  if (region == 0) step_sums_[2].value = {}, fused_sums_[2] = {};
+  if (region == 0) fused_sums_[2] = {};
+  if (region == 1) step_sums_[2].value = {};
 }
 
 // v_n is kept for the energy bookkeeping; gravity acts first.
@@ -528,8 +538,8 @@ void World::apply_springs(bool team) {
   const bool fused = pairs_pending_;
   if (keep_dash_before_ && !fused) {  // each thread its own groups, before its spring pass visits them
     const int t = team ? omp_get_thread_num() : 0;
-    if (!team || t == 0) extrapolate_dashpots(0), extrapolate_dashpots(2);
-    if (!team || t == 1) extrapolate_dashpots(1);
+    if (!team || t == 0) extrapolate_dashpots(0);
+    if (!team || t == 1) extrapolate_dashpots(1), extrapolate_dashpots(2);
   }
   const double dt = settings_.dt;
   Grains& g = grains_;

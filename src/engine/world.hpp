@@ -99,8 +99,9 @@ class World {
   // The same, with each_thread(thread, team) called after each step and before after(k): in a
   // team by both threads at once (thread 0 and 1, team true), else once (0, false). It may only
   // read the world and must not throw. It is for sums that each thread takes over its own part
-  // (region_grains(thread), region_walls(thread), group_pairs(thread), and on thread 0 group 2),
-  // whose data its core holds after the step; two threads meeting inside it use their own barrier.
+  // (region_grains(thread), region_walls(thread), group_pairs(thread), and on joining_thread()
+  // group 2), whose data its core holds after the step; two threads meeting inside it use their
+  // own barrier.
   void run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& complete,
            const std::function<void(std::uint64_t)>& after,
            const std::function<void(int thread, bool team)>& each_thread);
@@ -159,11 +160,15 @@ class World {
   // How a step shares its work (Colouring), for passes over the state that want each thread to
   // read the data its core already holds: the grains of region 0 or 1 (index ranges) and their
   // wall contacts, the pairs of group 0 or 1 (within a region) or 2 (joining them), and whether
-  // steps run on two threads (then thread r works on region r, and thread 0 on the joining pairs).
+  // steps run on two threads (then thread r works on region r, and joining_thread() on the
+  // joining pairs).
   std::pair<std::size_t, std::size_t> region_grains(int region) const;
   std::pair<std::size_t, std::size_t> region_walls(int region) const;
   std::pair<std::size_t, std::size_t> group_pairs(int group) const;
   bool threaded() const;
+  // The thread that worked on the joining pairs in the step just taken: thread 0 logs them in a
+  // folded explicit step (apply_forces_explicit), thread 1 sweeps them otherwise (in_colour_order).
+  int joining_thread() const { return joining_thread_; }
   // Who picks one thread or two at each rebuild when settings().adapt_threads (a ThreadTuner
   // unless set): given whether the list that ended ran on two, its steps and seconds, whether the
   // next runs on two. Tests set their own to switch on chosen lists.
@@ -237,6 +242,7 @@ class World {
   // pairs' from the next step's contact pass, the explicit pass or the implicit spring pass, which
   // sums them group by group in fused_sums_).
   bool finish_pairs_now_ = true;
+  int joining_thread_ = 1;
   bool pairs_pending_ = false;
   std::array<EnergyLedger, 5> pending_sums_;
   std::array<FinishSums, Colouring::kGroups> fused_sums_;

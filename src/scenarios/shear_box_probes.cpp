@@ -131,10 +131,11 @@ void ShearBoxProbes::sum_part(const World& world, int thread, bool team) {
     return;
   }
   parts_[std::size_t(thread)] = {};
-  if (thread == 0) parts_[2] = {};
+  const bool joining = thread == world.joining_thread();
+  if (joining) parts_[2] = {};
   sum_pairs(world, thread);
   sum_walls(world, thread);
-  if (thread == 0) sum_pairs(world, 2);
+  if (joining) sum_pairs(world, 2);
   part_barrier_.wait(thread);  // every pair and wall contact has read the membership of the step's start
   sum_grains(world, thread);
 }
