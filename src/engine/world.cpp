@@ -238,7 +238,9 @@ void World::begin_step(bool complete) {
   // (kPrefetchPairs): on a bigger one its sweeps are most of the step and the fold gained nothing
   // measurable, while the velocities it keeps (vel_before_) raised the peak by 24 bytes a grain.
   finish_pairs_now_ = complete || (implicit && pairs_.size() >= kPrefetchPairs);
-  joining_thread_ = !implicit && !finish_pairs_now_ ? 0 : 1;  // as step_passes() shares the work
+  // Thread 0 logs the joining pairs of a folded explicit step (apply_forces_explicit); wherever
+  // they need a barrier, thread 1 visits them (in_colour_order).
+  joining_thread_ = !implicit && !finish_pairs_now_ ? 0 : 1;
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) ++team_step_;
   const IntegratorSettings& integ = settings_.integrator;
@@ -399,7 +401,7 @@ void World::step_passes(bool team) {
   // no barrier (apply_forces_explicit). When the pairs' finish is due this step, it needs every
   // grain's end velocity: the joining pairs then go between barriers, as in the implicit scheme.
   const bool implicit = settings_.integrator.scheme == Scheme::implicit_dashpots;
-  const bool log_joining = team && !implicit && !finish_pairs_now_;
+  const bool log_joining = team && joining_thread_ == 0;  // set so by begin_step()
   // A region's springs need only its own gravity and wall contacts: no barrier before them (the
   // joining pairs wait for both regions inside apply_springs).
   each_region([&](int r) {
@@ -421,23 +423,20 @@ void World::step_passes(bool team) {
   each_region([&](int r) {
     if (finish_pairs_now_) step_sums_[std::size_t(r)].value = finish_pairs(r);
     finish_walls(r);
-    if (r == 1 && finish_pairs_now_) step_sums_[2].value = finish_pairs(2);  // as in_colour_order()
+    if (r == joining_thread_ && finish_pairs_now_) step_sums_[2].value = finish_pairs(2);
     drift(r);
   });
 }
 
-// The step's sums that region r's thread adds to (its groups' and its wall contacts'; region 1's
-// thread also the joining group's finish, region 0's thread the explicit pass's logged visit of
-// the joining pairs), zeroed by that thread: zeroed by thread 0 for both, a line would pass to
-// the other core and back at every step. (The implicit spring pass's fused finish of the joining
-// pairs, on thread 1, adds to fused_sums_[2] once a step.)
+// The step's sums that region r's thread adds to (its groups' and its wall contacts'; the
+// joining thread's also the joining group's), zeroed by that thread: zeroed by thread 0 for
+// both, a line would pass to the other core and back at every step.
 void World::zero_sums(int region) {
   const auto r = std::size_t(region);
   step_sums_[r].value = {};
   step_sums_[3 + r].value = {};
   fused_sums_[r] = {};
-  if (region == 0) fused_sums_[2] = {};
-  if (region == 1) step_sums_[2].value = {};
+  if (region == joining_thread_) step_sums_[2].value = {}, fused_sums_[2] = {};
 }
 
 // v_n is kept for the energy bookkeeping; gravity acts first.
@@ -539,7 +538,7 @@ void World::apply_springs(bool team) {
   if (keep_dash_before_ && !fused) {  // each thread its own groups, before its spring pass visits them
     const int t = team ? omp_get_thread_num() : 0;
     if (!team || t == 0) extrapolate_dashpots(0);
-    if (!team || t == 1) extrapolate_dashpots(1), extrapolate_dashpots(2);
+    if (!team || t == 1) extrapolate_dashpots(1), extrapolate_dashpots(2);  // joining_thread_ is 1
   }
   const double dt = settings_.dt;
   Grains& g = grains_;
