@@ -107,7 +107,7 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
   const int t = omp_get_thread_num();
   if (t < 2) largest = in_group_order(pair_run, wall_visit, std::size_t(t));
   team_barrier_.wait(t);
-  if (t == 1) largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));
+  if (t == joining_thread_) largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));  // 1 here
   return largest;
 }
 
@@ -538,7 +538,8 @@ void World::apply_springs(bool team) {
   if (keep_dash_before_ && !fused) {  // each thread its own groups, before its spring pass visits them
     const int t = team ? omp_get_thread_num() : 0;
     if (!team || t == 0) extrapolate_dashpots(0);
-    if (!team || t == 1) extrapolate_dashpots(1), extrapolate_dashpots(2);  // joining_thread_ is 1
+    if (!team || t == 1) extrapolate_dashpots(1);
+    if (!team || t == joining_thread_) extrapolate_dashpots(2);
   }
   const double dt = settings_.dt;
   Grains& g = grains_;
