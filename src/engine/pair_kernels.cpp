@@ -50,6 +50,23 @@ inline bool pair_geometry(const PairView& p, std::size_t k, PairGeometry& g) {
   return true;
 }
 
+// Pair k's impulse dt * (fn, ft) in its frame: added to its grains, or with p.log set written there,
+// computed from -0.0 (see ImpulseLog).
+inline void apply_or_log(const PairView& p, std::size_t k, const PairGeometry& g, double fn, double ft) {
+  const std::uint32_t i = p.i[k], j = p.j[k];
+  if (!p.log) {
+    apply_impulse(g.frame, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
+                  fn, ft);
+    return;
+  }
+  Velocity a{-0.0, -0.0, -0.0}, b{-0.0, -0.0, -0.0};
+  apply_impulse(g.frame, Body{&a, g.qi.mass, g.qi.inertia}, Body{&b, g.qj.mass, g.qj.inertia}, p.dt, fn, ft);
+  const ImpulseLog& log = *p.log;
+  const std::size_t e = k - log.origin;
+  log.ix[e] = a.vx, log.iy[e] = a.vy, log.iw[e] = a.w;
+  log.jx[e] = b.vx, log.jy[e] = b.vy, log.jw[e] = b.w;
+}
+
 // explicit_pairs_scalar() for pair k.
 inline void explicit_pair(const PairView& p, std::size_t k) {
   PairGeometry g;
@@ -58,18 +75,7 @@ inline void explicit_pair(const PairView& p, std::size_t k) {
   const Relative u = relative(g.frame, p.vel_start[i], p.vel_start[j]);
   p.start_approach[k] = u.approach, p.start_slide[k] = u.slide;
   explicit_dashpots(g.spring_n, g.spring_t, p.laws[p.law[k]], u, {p.dash_n[k], p.dash_t[k], p.sliding[k]});
-  const double fn = g.spring_n + p.dash_n[k], ft = g.spring_t + p.dash_t[k];
-  if (!p.log) {
-    apply_impulse(g.frame, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
-                  fn, ft);
-    return;
-  }
-  Velocity a{-0.0, -0.0, -0.0}, b{-0.0, -0.0, -0.0};  // see ImpulseLog
-  apply_impulse(g.frame, Body{&a, g.qi.mass, g.qi.inertia}, Body{&b, g.qj.mass, g.qj.inertia}, p.dt, fn, ft);
-  const ImpulseLog& log = *p.log;
-  const std::size_t e = k - log.origin;
-  log.ix[e] = a.vx, log.iy[e] = a.vy, log.iw[e] = a.w;
-  log.jx[e] = b.vx, log.jy[e] = b.vy, log.jw[e] = b.w;
+  apply_or_log(p, k, g, g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
 }
 
 // finish_pairs_scalar() for pair k, into `lane` of the sums.
@@ -97,15 +103,13 @@ inline void finish_pair(const PairView& p, std::size_t k, std::size_t lane, Fini
 inline void spring_pair(const PairView& p, std::size_t k) {
   PairGeometry g;
   if (!pair_geometry(p, k, g)) return;
-  const std::uint32_t i = p.i[k], j = p.j[k];
   const ContactFrame& f = g.frame;
   const double w_n = g.qi.mass + g.qj.mass;
   const double w_t = w_n + f.arm_i * f.arm_i * g.qi.inertia + f.arm_j * f.arm_j * g.qj.inertia;
   const ImplicitGains gains = implicit_gains(p.laws[p.law[k]], w_n, w_t, p.dt);
   p.gain_n[k] = gains.gain_n, p.gain_t[k] = gains.gain_t;
   if (!p.warm_start) p.dash_n[k] = p.dash_t[k] = 0.0;
-  apply_impulse(f, Body{&p.vel[i], g.qi.mass, g.qi.inertia}, Body{&p.vel[j], g.qj.mass, g.qj.inertia}, p.dt,
-                g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
+  apply_or_log(p, k, g, g.spring_n + p.dash_n[k], g.spring_t + p.dash_t[k]);
 }
 
 // Pair k's dashpot forces kept for the next step, and with p.extrapolate replaced by the guess.

@@ -19,9 +19,10 @@
 
 namespace shearbox {
 
-// The velocity changes the explicit pass would add to each pair's two grains, kept pair by pair
-// (pair k is entry k - origin) so that each thread may add those of its own grains later, in the
-// pairs' order: the same additions in the same order as adding them at once, hence the same bits.
+// The velocity changes the explicit pass or the spring pass would add to each pair's two grains,
+// kept pair by pair (pair k is entry k - origin) so that each thread may add those of its own
+// grains later, in the pairs' order: the same additions in the same order as adding them at
+// once, hence the same bits.
 // Each change is computed from -0.0, the value z for which z + x is exactly x for every x, and the
 // change subtracted from j is kept negated (v - a is v + (-a), exactly).
 struct ImpulseLog {
@@ -65,8 +66,8 @@ struct PairView {
   const ContactLaw* laws;
   double dt;
   bool warm_start;          // keep the last step's dashpot forces as the first guess
-  // Set: the explicit passes write each touching pair's velocity changes here instead of adding
-  // them to vel (the grains' velocities are then not written).
+  // Set: the explicit passes and the spring passes write each touching pair's velocity changes
+  // here instead of adding them to vel (the grains' velocities are then not written).
   const ImpulseLog* log = nullptr;
   bool prefetch = false;  // the list has kPrefetchPairs candidates or more
 
@@ -76,7 +77,7 @@ struct PairView {
 
 // The spring pass over [begin, end): every candidate's geometry (a candidate apart gets no
 // force and loses its dashpot forces), then each contact's springs and first-guess dashpot
-// forces applied as impulses.
+// forces applied as impulses (with p.log set, written to the log).
 void spring_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 void spring_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 void spring_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end);

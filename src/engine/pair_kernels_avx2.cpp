@@ -194,6 +194,28 @@ KERNEL void add_impulse(Velocities4& i, Velocities4& j, V4 dt, V4 nx, V4 ny, V4 
   j.w = add(j.w, mul(mul(mul(dt, arm_j), ft), q.ji));
 }
 
+// The impulses dt * (fn, ft) of the touching pairs (mask m) among the four from k, given their
+// frame (nx, ny, arms) and inertias: added to the grains, or with p.log set written there, computed
+// from -0.0 (see ImpulseLog).
+KERNEL void apply_or_log4(const PairView& p, std::size_t k, M4 m, V4 nx, V4 ny, V4 arm_i, V4 arm_j, const Inertia4& q,
+                          V4 fn, V4 ft) {
+  const V4 dt = set1(p.dt);
+  if (!p.log) {
+    Velocities4 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
+    add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, fn, ft);
+    store_velocities(p.vel, p.i + k, m, a);
+    store_velocities(p.vel, p.j + k, m, b);
+    return;
+  }
+  const V4 z = set1(-0.0);
+  Velocities4 a{z, z, z}, b{z, z, z};
+  add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, fn, ft);
+  const ImpulseLog& log = *p.log;
+  const std::size_t e = k - log.origin;  // all four lanes: those apart are never read
+  store(log.ix + e, a.x), store(log.iy + e, a.y), store(log.iw + e, a.w);
+  store(log.jx + e, b.x), store(log.jy + e, b.y), store(log.jw + e, b.w);
+}
+
 // pair_geometry() of pair_kernels.cpp for four pairs, given their laws and stretches: marks them
 // active or apart, and for those touching (mask m) stores their frame and springs.
 struct Geometry4 {
@@ -265,10 +287,7 @@ KERNEL void springs4(const PairView& p, std::size_t k, const Laws4& law, V4 xi) 
     store_masked(p.dash_n + k, m, zero);
     store_masked(p.dash_t + k, m, zero);
   }
-  Velocities4 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, q, add(g.spring_n, dn), add(g.spring_t, dt0));
-  store_velocities(p.vel, p.i + k, m, a);
-  store_velocities(p.vel, p.j + k, m, b);
+  apply_or_log4(p, k, m, g.nx, g.ny, g.arm_i, g.arm_j, q, add(g.spring_n, dn), add(g.spring_t, dt0));
 }
 
 // explicit_pair() of pair_kernels.cpp for the four pairs from k, given their laws, stretches and
@@ -276,7 +295,7 @@ KERNEL void springs4(const PairView& p, std::size_t k, const Laws4& law, V4 xi) 
 KERNEL void explicit4(const PairView& p, std::size_t k, const Laws4& law,
                                                                    V4 xi, const Velocities4& start_i,
                                                                    const Velocities4& start_j) {
-  const V4 dt = set1(p.dt), zero = _mm256_setzero_pd();
+  const V4 zero = _mm256_setzero_pd();
   const Geometry4 g = pair_geometry(p, k, law, xi);
   const M4 m = g.m;
   if (bits(m) == 0) return;
@@ -296,21 +315,7 @@ KERNEL void explicit4(const PairView& p, std::size_t k, const Laws4& law,
   store_masked(p.dash_n + k, m, dash_n);
   store_masked(p.dash_t + k, m, dash_t);
   store_bytes(p.sliding + k, mask_bytes(both(slides, m)));  // the lanes apart are 0 already
-  const V4 fn_total = add(g.spring_n, dash_n), ft_total = add(g.spring_t, dash_t);
-  if (!p.log) {
-    Velocities4 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-    add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, fn_total, ft_total);
-    store_velocities(p.vel, p.i + k, m, a);
-    store_velocities(p.vel, p.j + k, m, b);
-    return;
-  }
-  const V4 z = set1(-0.0);  // see ImpulseLog
-  Velocities4 a{z, z, z}, b{z, z, z};
-  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, fn_total, ft_total);
-  const ImpulseLog& log = *p.log;
-  const std::size_t e = k - log.origin;  // all four lanes: those apart are never read
-  store(log.ix + e, a.x), store(log.iy + e, a.y), store(log.iw + e, a.w);
-  store(log.jx + e, b.x), store(log.jy + e, b.y), store(log.jw + e, b.w);
+  apply_or_log4(p, k, m, g.nx, g.ny, g.arm_i, g.arm_j, g.q, add(g.spring_n, dash_n), add(g.spring_t, dash_t));
 }
 
 // Four of FinishSums' eight lanes, as vectors: a run's blocks of four alternate between the low

@@ -144,6 +144,31 @@ SHEARBOX_AVX512 inline void add_impulse(Velocities8& i, Velocities8& j, __m512d 
   j.w = _mm512_add_pd(j.w, _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(dt, arm_j), ft), q.ji));
 }
 
+// The impulses dt * (fn, ft) of the touching pairs (mask m) among the eight from k, given their
+// frame (nx, ny, arms) and inertias: added to the grains, or with p.log set written there, computed
+// from -0.0 (see ImpulseLog). Forced inline: with its two ways out the compiler stops inlining the
+// passes that call it, and they are slower for it.
+SHEARBOX_AVX512 __attribute__((always_inline)) inline void apply_or_log8(const PairView& p, std::size_t k, __mmask8 m,
+                                                                         __m512d nx, __m512d ny, __m512d arm_i,
+                                                                         __m512d arm_j, const Inertia8& q, __m512d fn,
+                                                                         __m512d ft) {
+  const __m512d dt = _mm512_set1_pd(p.dt);
+  if (!p.log) {
+    Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
+    add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, fn, ft);
+    store_velocities(p.vel, p.i + k, m, a);
+    store_velocities(p.vel, p.j + k, m, b);
+    return;
+  }
+  const __m512d z = _mm512_set1_pd(-0.0);
+  Velocities8 a{z, z, z}, b{z, z, z};
+  add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, fn, ft);
+  const ImpulseLog& log = *p.log;
+  const std::size_t e = k - log.origin;  // all eight lanes: those apart are never read
+  _mm512_storeu_pd(log.ix + e, a.x), _mm512_storeu_pd(log.iy + e, a.y), _mm512_storeu_pd(log.iw + e, a.w);
+  _mm512_storeu_pd(log.jx + e, b.x), _mm512_storeu_pd(log.jy + e, b.y), _mm512_storeu_pd(log.jw + e, b.w);
+}
+
 }  // namespace
 
 namespace {
@@ -239,11 +264,7 @@ SHEARBOX_AVX512 __attribute__((always_inline)) inline void springs8(const PairVi
     _mm512_mask_storeu_pd(p.dash_n + k, m, zero);
     _mm512_mask_storeu_pd(p.dash_t + k, m, zero);
   }
-  Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, q, _mm512_add_pd(g.spring_n, dn),
-              _mm512_add_pd(g.spring_t, dt0));
-  store_velocities(p.vel, p.i + k, m, a);
-  store_velocities(p.vel, p.j + k, m, b);
+  apply_or_log8(p, k, m, g.nx, g.ny, g.arm_i, g.arm_j, q, _mm512_add_pd(g.spring_n, dn), _mm512_add_pd(g.spring_t, dt0));
 }
 
 }  // namespace
@@ -266,7 +287,7 @@ SHEARBOX_AVX512 __attribute__((always_inline)) inline void explicit8(const PairV
                                                                      const Laws8& law, __m512d xi,
                                                                      const Velocities8& start_i,
                                                                      const Velocities8& start_j) {
-  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
+  const __m512d zero = _mm512_setzero_pd();
   const Geometry8 g = pair_geometry(p, k, law, xi);
   const __mmask8 m = g.m;
   if (m == 0) return;
@@ -286,21 +307,8 @@ SHEARBOX_AVX512 __attribute__((always_inline)) inline void explicit8(const PairV
   _mm512_mask_storeu_pd(p.dash_n + k, m, dash_n);
   _mm512_mask_storeu_pd(p.dash_t + k, m, dash_t);
   store_bytes(p.sliding + k, mask_bytes(slides & m));  // the lanes apart are 0 already
-  const __m512d fn_total = _mm512_add_pd(g.spring_n, dash_n), ft_total = _mm512_add_pd(g.spring_t, dash_t);
-  if (!p.log) {
-    Velocities8 a = load_velocities(p.vel, p.i + k), b = load_velocities(p.vel, p.j + k);
-    add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, fn_total, ft_total);
-    store_velocities(p.vel, p.i + k, m, a);
-    store_velocities(p.vel, p.j + k, m, b);
-    return;
-  }
-  const __m512d z = _mm512_set1_pd(-0.0);  // see ImpulseLog
-  Velocities8 a{z, z, z}, b{z, z, z};
-  add_impulse(a, b, dt, g.nx, g.ny, g.arm_i, g.arm_j, g.q, fn_total, ft_total);
-  const ImpulseLog& log = *p.log;
-  const std::size_t e = k - log.origin;  // all eight lanes: those apart are never read
-  _mm512_storeu_pd(log.ix + e, a.x), _mm512_storeu_pd(log.iy + e, a.y), _mm512_storeu_pd(log.iw + e, a.w);
-  _mm512_storeu_pd(log.jx + e, b.x), _mm512_storeu_pd(log.jy + e, b.y), _mm512_storeu_pd(log.jw + e, b.w);
+  apply_or_log8(p, k, m, g.nx, g.ny, g.arm_i, g.arm_j, g.q, _mm512_add_pd(g.spring_n, dash_n),
+                _mm512_add_pd(g.spring_t, dash_t));
 }
 
 // The lane sums of finish8(), as vectors.

@@ -123,11 +123,38 @@ double World::in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::si
   return largest;
 }
 
+// A contact pass of a team with the joining pairs' impulses logged (log_joining_): thread 0 visits
+// the joining group first, once region 1's step has started, into joining_log_; then each thread
+// visits its region and adds the logged impulses of its own grains, in the joining pairs' order.
+// Each grain gets the same additions in the same order as when the joining group is visited after
+// both regions (in_colour_order): the same bits, without the barrier.
+template <class PairRunWith, class WallVisit>
+void World::in_region_order_joining_logged(const PairView& view, PairRunWith&& pair_run_with, WallVisit&& wall_visit) {
+  const int t = omp_get_thread_num();
+  if (t == 0) {
+    const auto [begin, end] = group_pairs(2);
+    for (std::vector<double>& part : joining_log_) part.resize(end - begin);
+    const ImpulseLog log{joining_log_[0].data(), joining_log_[1].data(), joining_log_[2].data(),
+                         joining_log_[3].data(), joining_log_[4].data(), joining_log_[5].data(), begin};
+    PairView logged = view;
+    logged.log = &log;
+    region1_started_.wait(team_step_);  // its starting velocities are written
+    // The joining group has pairs only: a wall contact is its grain's, in the grain's region.
+    in_group_order([&](std::size_t b, std::size_t e, std::size_t group) { return pair_run_with(logged, b, e, group); },
+                   wall_visit, 2);
+    joining_logged_.post(team_step_);
+  }
+  auto pair_run = [&](std::size_t b, std::size_t e, std::size_t group) { return pair_run_with(view, b, e, group); };
+  if (t < 2) in_group_order(pair_run, wall_visit, std::size_t(t));
+  if (t == 1) joining_logged_.wait(team_step_);
+  if (t < 2) add_logged_impulses(t);
+}
+
 // One step (see world.hpp). With two threads or more and a bed large enough to pay for it, the
 // whole step is one parallel region in which threads 0 and 1 own the two regions of grains, their
 // pairs and their wall contacts through every pass, so that a region's data stay in its core's
-// cache; the pairs joining the regions fall to thread 1 between barriers (run() keeps one region
-// over many steps). Every sum is taken region by region and added in a fixed order: the result
+// cache; the pairs joining the regions are logged by thread 0 in the contact pass and fall to
+// thread 1 between barriers in the sweeps (run() keeps one region over many steps). Every sum is taken region by region and added in a fixed order: the result
 // does not depend on the number of threads.
 void World::step(bool complete) {
   if (rebuild_due()) rebuild_lists();
@@ -238,9 +265,11 @@ void World::begin_step(bool complete) {
   // (kPrefetchPairs): on a bigger one its sweeps are most of the step and the fold gained nothing
   // measurable, while the velocities it keeps (vel_before_) raised the peak by 24 bytes a grain.
   finish_pairs_now_ = complete || (implicit && pairs_.size() >= kPrefetchPairs);
-  // Thread 0 logs the joining pairs of a folded explicit step (apply_forces_explicit); wherever
-  // they need a barrier, thread 1 visits them (in_colour_order).
+  // Thread 0 logs the joining pairs of the implicit spring pass and of a folded explicit step
+  // (in_region_order_joining_logged); wherever they need a barrier, thread 1 visits them
+  // (in_colour_order).
   joining_thread_ = !implicit && !finish_pairs_now_ ? 0 : 1;
+  log_joining_ = implicit || !finish_pairs_now_;
   wall_at_end_.resize(wall_contacts_.size());  // wall_geometry() sets it for each touching contact, the only ones read
   if (threaded()) ++team_step_;
   const IntegratorSettings& integ = settings_.integrator;
@@ -396,12 +425,13 @@ void World::step_passes(bool team) {
       f(t);
     }
   };
-  // The explicit scheme's joining pairs need only the step's start: in a team, thread 0 logs their
+  // The contact pass's joining pairs need only the step's start: in a team, thread 0 logs their
   // impulses while thread 1 works on its region, and each thread adds those of its own grains, with
-  // no barrier (apply_forces_explicit). When the pairs' finish is due this step, it needs every
-  // grain's end velocity: the joining pairs then go between barriers, as in the implicit scheme.
+  // no barrier (in_region_order_joining_logged); each region's sweeps then start as soon as its own
+  // thread is done. When the explicit pairs' finish is due this step, it needs every grain's end
+  // velocity: the joining pairs then go between barriers, as in the implicit sweeps.
   const bool implicit = settings_.integrator.scheme == Scheme::implicit_dashpots;
-  const bool log_joining = team && joining_thread_ == 0;  // set so by begin_step()
+  const bool log_joining = team && log_joining_;
   // A region's springs need only its own gravity and wall contacts: no barrier before them (the
   // joining pairs wait for both regions inside apply_springs).
   each_region([&](int r) {
@@ -411,8 +441,8 @@ void World::step_passes(bool team) {
     wall_geometry(r);
   });
   if (implicit) {
-    apply_springs(team);
-    barrier();
+    apply_springs(team, log_joining);
+    if (!log_joining) barrier();
     solve_dashpots_implicit(team);
   } else {
     apply_forces_explicit(team, log_joining);
@@ -429,14 +459,15 @@ void World::step_passes(bool team) {
 }
 
 // The step's sums that region r's thread adds to (its groups' and its wall contacts'; the
-// joining thread's also the joining group's), zeroed by that thread: zeroed by thread 0 for
+// threads that visit the joining group also its sums), zeroed by that thread: zeroed by thread 0 for
 // both, a line would pass to the other core and back at every step.
 void World::zero_sums(int region) {
   const auto r = std::size_t(region);
   step_sums_[r].value = {};
   step_sums_[3 + r].value = {};
   fused_sums_[r] = {};
-  if (region == joining_thread_) step_sums_[2].value = {}, fused_sums_[2] = {};
+  if (region == joining_thread_) step_sums_[2].value = {};
+  if (region == contact_pass_joining_thread()) fused_sums_[2] = {};
 }
 
 // v_n is kept for the energy bookkeeping; gravity acts first.
@@ -533,13 +564,15 @@ double World::drop_duplicate_wall_ends(std::size_t from, std::size_t m) {
 // When the last step left its pairs' finish pending, each pair is finished first in the same
 // visit (its end velocities are this step's v_n, its starting ones vel_before_), into that
 // step's sums, group by group, and its dashpot forces kept for the warm start there.
-void World::apply_springs(bool team) {
+// With log_joining (a team, step_passes()), thread 0 logs the joining pairs' impulses
+// (in_region_order_joining_logged), and each region's sweeps start without waiting for the other.
+void World::apply_springs(bool team, bool log_joining) {
   const bool fused = pairs_pending_;
   if (keep_dash_before_ && !fused) {  // each thread its own groups, before its spring pass visits them
     const int t = team ? omp_get_thread_num() : 0;
     if (!team || t == 0) extrapolate_dashpots(0);
     if (!team || t == 1) extrapolate_dashpots(1);
-    if (!team || t == joining_thread_) extrapolate_dashpots(2);
+    if (!team || t == contact_pass_joining_thread()) extrapolate_dashpots(2);
   }
   const double dt = settings_.dt;
   Grains& g = grains_;
@@ -552,11 +585,11 @@ void World::apply_springs(bool team) {
     }
   }
   const KernelSet& kernels = this->kernels();
-  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
+  auto pair_run_with = [&](const PairView& v, std::size_t begin, std::size_t end, std::size_t group) {
     if (fused) {
-      kernels.spring_pairs_fused(view, begin, end, fused_sums_[group]);
+      kernels.spring_pairs_fused(v, begin, end, fused_sums_[group]);
     } else {
-      kernels.spring_pairs(view, begin, end);
+      kernels.spring_pairs(v, begin, end);
     }
     return 0.0;
   };
@@ -568,6 +601,13 @@ void World::apply_springs(bool team) {
     apply_impulse(frame_of(w, k), grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt, w.spring_n[k] + w.dash_n[k],
                   w.spring_t[k] + w.dash_t[k]);
     return 0.0;
+  };
+  if (log_joining) {
+    in_region_order_joining_logged(view, pair_run_with, wall_visit);
+    return;
+  }
+  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
+    return pair_run_with(view, begin, end, group);
   };
   in_colour_order(pair_run, wall_visit, team);
 }
@@ -674,11 +714,8 @@ void World::solve_dashpots_implicit(bool team) {
 // v_n (the velocities of the step's start), applied as one impulse. When the last step left its
 // pairs' finish pending, each pair is finished first in the same visit (its end velocities are
 // this step's v_n), into that step's sums, group by group.
-// With log_joining (a team, step_passes()), the pairs joining the regions are visited first, by
-// thread 0 once region 1 has started its step, into joining_log_; then each thread visits its
-// region and adds the logged impulses of its own grains, in the joining pairs' order. Each grain
-// gets the same additions in the same order as when thread 0 visits the joining pairs after both
-// regions: the same bits, without the barrier.
+// With log_joining (a team, step_passes()), thread 0 logs the joining pairs' impulses
+// (in_region_order_joining_logged).
 void World::apply_forces_explicit(bool team, bool log_joining) {
   const double dt = settings_.dt;
   Grains& g = grains_;
@@ -693,9 +730,6 @@ void World::apply_forces_explicit(bool team, bool log_joining) {
     }
     return 0.0;
   };
-  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
-    return pair_run_with(view, begin, end, group);
-  };
   ContactSet& w = wall_contacts_;
   auto wall_visit = [&](std::uint32_t k) {
     if (!w.active[k]) return 0.0;
@@ -708,27 +742,14 @@ void World::apply_forces_explicit(bool team, bool log_joining) {
                   w.spring_t[k] + w.dash_t[k]);
     return 0.0;
   };
-  if (!log_joining) {
-    in_colour_order(pair_run, wall_visit, team);
+  if (log_joining) {
+    in_region_order_joining_logged(view, pair_run_with, wall_visit);
     return;
   }
-  const int t = omp_get_thread_num();
-  if (t == 0) {
-    const auto [begin, end] = group_pairs(2);
-    for (std::vector<double>& part : joining_log_) part.resize(end - begin);
-    const ImpulseLog log{joining_log_[0].data(), joining_log_[1].data(), joining_log_[2].data(),
-                         joining_log_[3].data(), joining_log_[4].data(), joining_log_[5].data(), begin};
-    PairView logged = view;
-    logged.log = &log;
-    region1_started_.wait(team_step_);  // its starting velocities are written
-    // The joining group has pairs only: a wall contact is its grain's, in the grain's region.
-    in_group_order([&](std::size_t b, std::size_t e, std::size_t group) { return pair_run_with(logged, b, e, group); },
-                   wall_visit, 2);
-    joining_logged_.post(team_step_);
-  }
-  if (t < 2) in_group_order(pair_run, wall_visit, std::size_t(t));
-  if (t == 1) joining_logged_.wait(team_step_);
-  if (t < 2) add_logged_impulses(t);
+  auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t group) {
+    return pair_run_with(view, begin, end, group);
+  };
+  in_colour_order(pair_run, wall_visit, team);
 }
 
 // A region's share of the joining pairs' logged impulses: a joining pair's first grain is in

@@ -166,8 +166,8 @@ class World {
   std::pair<std::size_t, std::size_t> region_walls(int region) const;
   std::pair<std::size_t, std::size_t> group_pairs(int group) const;
   bool threaded() const;
-  // The thread that worked on the joining pairs in the step just taken: thread 0 logs them in a
-  // folded explicit step (apply_forces_explicit), thread 1 sweeps them otherwise (in_colour_order).
+  // The thread that worked on the joining pairs last in the step just taken: thread 0 logs them in
+  // a folded explicit step (apply_forces_explicit), thread 1 sweeps or finishes them otherwise.
   int joining_thread() const { return joining_thread_; }
   // Who picks one thread or two at each rebuild when settings().adapt_threads (a ThreadTuner
   // unless set): given whether the list that ended ran on two, its steps and seconds, whether the
@@ -197,7 +197,7 @@ class World {
   void wall_geometry(int region);
   void line_up_wall_regions();
   double drop_duplicate_wall_ends(std::size_t begin, std::size_t end);
-  void apply_springs(bool team);
+  void apply_springs(bool team, bool log_joining);
   void extrapolate_dashpots(int group);
   void solve_dashpots_implicit(bool team);
   void apply_forces_explicit(bool team, bool log_joining);
@@ -211,6 +211,10 @@ class World {
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
   template <class PairRun, class WallVisit>
   double in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::size_t group);
+  template <class PairRunWith, class WallVisit>
+  void in_region_order_joining_logged(const PairView& view, PairRunWith&& pair_run_with, WallVisit&& wall_visit);
+  // The thread that visits the joining pairs in the step's contact pass (and keeps their sums).
+  int contact_pass_joining_thread() const { return log_joining_ ? 0 : joining_thread_; }
   // The widest kernels this processor runs, unless the settings ask for narrower (the same bits),
   // and their instruction set, which the neighbour search uses too.
   const KernelSet& kernels() const;
@@ -243,6 +247,10 @@ class World {
   // sums them group by group in fused_sums_).
   bool finish_pairs_now_ = true;
   int joining_thread_ = 1;
+  // In a team, thread 0 logs the joining pairs' impulses in the step's contact pass (the explicit
+  // pass when its finish is folded, the implicit spring pass always) while thread 1 works on its
+  // region: no barrier (in_region_order_joining_logged).
+  bool log_joining_ = false;
   bool pairs_pending_ = false;
   std::array<EnergyLedger, 5> pending_sums_;
   std::array<FinishSums, Colouring::kGroups> fused_sums_;
@@ -253,9 +261,9 @@ class World {
   std::array<LineAlignedVector<WallLoad>, 2> wall_loads_;  // each region's on lines of its own
   // The sweeps' largest changes, by thread (each on its own line: both write at every sweep) and parity.
   std::array<OnItsOwnLine<std::array<double, 2>>, 2> sweep_largest_{};
-  // The explicit scheme's joining pairs on two threads (apply_forces_explicit): their impulses,
-  // logged by thread 0 (ImpulseLog: i's changes, then j's), and the signals of a threaded step
-  // (team_step_ numbers them): region 1's step has started, the log is written.
+  // The joining pairs' impulses of a contact pass on two threads (log_joining_), logged by thread 0
+  // (ImpulseLog: i's changes, then j's), and the signals of a threaded step (team_step_ numbers
+  // them): region 1's step has started, the log is written.
   std::array<std::vector<double>, 6> joining_log_;
   PassSignal region1_started_, joining_logged_;
   PairBarrier team_barrier_;  // the barriers of a threaded step

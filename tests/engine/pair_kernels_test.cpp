@@ -1,6 +1,7 @@
-// The explicit pass with its impulses logged (ImpulseLog, engine/pair_kernels.hpp): adding each
-// logged change to its grain afterwards, in the pairs' order, gives the bits of adding the impulses
-// at once, for the scalar loop and the AVX2 and AVX-512 kernels, with the finish folded in or not;
+// The explicit pass and the implicit spring pass with their impulses logged (ImpulseLog,
+// engine/pair_kernels.hpp): adding each logged change to its grain afterwards, in the pairs' order,
+// gives the bits of adding the impulses at once, for the scalar loop and the AVX2 and AVX-512
+// kernels, with the finish (and the spring pass's warm start kept and extrapolated) folded in or not;
 // and every vector pass gives the scalar loop's bits. The bed has pairs touching and apart, and velocity components of -0.0 and +0.0 under impulses that are
 // exactly zero along them, where the sign of a zero sum depends on how it was added.
 #include <gtest/gtest.h>
@@ -59,21 +60,39 @@ bool same_bytes(const std::vector<T, Allocator>& a, const std::vector<T, Allocat
 }
 
 enum class Pass { plain, fused };
+enum class Contact { explicit_pass, spring_pass };
 
-// One explicit pass over every pair of `b`, the impulses added at once or logged and added after.
-void explicit_pass(Bed& b, const ContactLawTable& t, Pass pass, const KernelSet& kernels, bool logged) {
+// The bed's velocities at the start of the pass before the last, which the fused spring pass
+// finishes, and the dashpot forces the last one kept for the warm start.
+struct Before {
+  std::vector<Velocity> vel;
+  std::vector<float> dash_n, dash_t;
+};
+
+// One contact pass over every pair of `b`, the impulses added at once or logged and added after.
+void contact_pass(Bed& b, const ContactLawTable& t, Contact contact, Pass pass, const KernelSet& kernels, bool logged,
+                  Before& before) {
   const std::vector<Velocity> start = b.grains.vel;
-  PairView view = PairView::of(b.pairs, b.grains, t, kDt, false, start.data());
+  const bool spring = contact == Contact::spring_pass;
+  PairView view = PairView::of(b.pairs, b.grains, t, kDt, spring, start.data());
   const std::size_t n = b.pairs.size();
   std::vector<std::vector<double>> log(6, std::vector<double>(n));
   const ImpulseLog record{log[0].data(), log[1].data(), log[2].data(), log[3].data(), log[4].data(), log[5].data(), 0};
   if (logged) view.log = &record;
   FinishSums sums;
-  if (pass == Pass::fused) {
+  if (spring && pass == Pass::fused) {
+    view.vel_before = before.vel.data();
+    view.before_n = before.dash_n.data(), view.before_t = before.dash_t.data();
+    view.extrapolate = true;
+    kernels.spring_pairs_fused(view, 0, n, sums);
+  } else if (spring) {
+    kernels.spring_pairs(view, 0, n);
+  } else if (pass == Pass::fused) {
     kernels.explicit_pairs_fused(view, 0, n, sums);
   } else {
     kernels.explicit_pairs(view, 0, n);
   }
+  before.vel = start;
   if (!logged) return;
   ASSERT_TRUE(same_bytes(b.grains.vel, start)) << "a logged pass wrote the grains' velocities";
   for (std::size_t k = 0; k < n; ++k) {
@@ -98,15 +117,24 @@ void expect_same_bed(const Bed& a, const Bed& b) {
 
 void check(const KernelSet& kernels) {
   const ContactLawTable t = laws();
+  for (Contact contact : {Contact::explicit_pass, Contact::spring_pass})
   for (Pass pass : {Pass::plain, Pass::fused}) {
+    SCOPED_TRACE(std::string(contact == Contact::spring_pass ? "spring" : "explicit") +
+                 (pass == Pass::fused ? " pass, fused" : " pass"));
     Bed at_once = make_bed(), logged = make_bed();
+    const std::size_t n = at_once.pairs.size();
+    // Kept forces that extrapolate in some pairs and not in others (the bed's warm start is 0).
+    Before before_at_once{{}, std::vector<float>(n), std::vector<float>(n)};
+    for (std::size_t k = 0; k < n; ++k) before_at_once.dash_n[k] = k % 2 ? 0.5f : -0.0f;
+    Before before_logged = before_at_once;
     if (pass == Pass::fused) {  // the fused pass finishes what a plain pass left
-      explicit_pass(at_once, t, Pass::plain, kernels, false);
-      explicit_pass(logged, t, Pass::plain, kernels, false);
+      contact_pass(at_once, t, contact, Pass::plain, kernels, false, before_at_once);
+      contact_pass(logged, t, contact, Pass::plain, kernels, false, before_logged);
     }
-    explicit_pass(at_once, t, pass, kernels, false);
-    explicit_pass(logged, t, pass, kernels, true);
+    contact_pass(at_once, t, contact, pass, kernels, false, before_at_once);
+    contact_pass(logged, t, contact, pass, kernels, true, before_logged);
     expect_same_bed(at_once, logged);
+    EXPECT_TRUE(before_at_once.dash_n == before_logged.dash_n && before_at_once.dash_t == before_logged.dash_t);
     std::size_t touching = 0, zeros = 0;
     for (std::size_t k = 0; k < at_once.pairs.size(); ++k) touching += at_once.pairs.active[k];
     for (const Velocity& v : at_once.grains.vel) zeros += v.vy == 0.0;
