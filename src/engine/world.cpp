@@ -181,9 +181,10 @@ bool same_bits(Vec2 p, Vec2 q) { return same_bits(p.x, q.x) && same_bits(p.y, q.
 // The processor time of the whole program, all threads, s.
 double processor_seconds() { return double(std::clock()) / double(CLOCKS_PER_SEC); }
 
-// While the steps run on one thread (choose_threads()), so does the rebuild: its parallel loops
-// would wait for the other core just as the steps' meetings do (in.shear2d under a build: 47 s
-// with the steps alone and the rebuilds on two threads, 21 s with everything on one).
+// While the steps run on one thread (choose_threads()), so does the rebuild (and while
+// RebuildTuner finds one thread faster): its parallel loops would wait for the other core just as
+// the steps' meetings do (in.shear2d under a build: 47 s with the steps alone and the rebuilds on
+// two threads, 21 s with everything on one).
 class OneThreadWhile {
  public:
   explicit OneThreadWhile(bool alone) : threads_(omp_get_max_threads()), alone_(alone && threads_ > 1) {
@@ -204,7 +205,10 @@ class OneThreadWhile {
 void World::rebuild_lists() {
   const auto started = std::chrono::steady_clock::now();
   choose_threads();
-  const OneThreadWhile alone(settings_.adapt_threads && !two_threads_);
+  // With the steps on two threads, the rebuild runs on the count RebuildTuner finds faster.
+  const bool tuned = settings_.adapt_threads && two_threads_ && omp_get_max_threads() > 1;
+  const bool rebuild_on_two = !settings_.adapt_threads || (two_threads_ && rebuild_tuner_.two());
+  const OneThreadWhile alone(!rebuild_on_two);
   complete_step();  // the pending finish needs the list it was computed on
   // The kept dashpot forces belong to the old list, and the last step's velocities are not
   // needed until a step is pending again (on a big list, never): given back before the
@@ -213,7 +217,8 @@ void World::rebuild_lists() {
   std::vector<float>().swap(dash_before_t_);
   std::vector<Velocity>().swap(vel_before_);
   dash_before_step_ = kNoStep;
-  neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_, kernel_isa());
+  const bool reordered =
+      neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_, kernel_isa());
   line_up_wall_regions();
   // A pair's law depends only on its grains' materials: found once a list, not every step.
   parallel_for(pairs_.size(), [&](std::size_t k) {
@@ -221,7 +226,11 @@ void World::rebuild_lists() {
   }, kRebuildForkPairs);
   force_rebuild_ = false;
   list_started_ = std::chrono::steady_clock::now();
-  rebuild_seconds_ += std::chrono::duration<double>(list_started_ - started).count();
+  const double seconds = std::chrono::duration<double>(list_started_ - started).count();
+  rebuild_seconds_ += seconds;
+  // A rebuild that reorders the grains (one in NeighborSettings::sort_every) does more work: left
+  // out of the comparison.
+  if (tuned && !reordered) rebuild_tuner_.took(rebuild_on_two, pairs_.size() + wall_contacts_.size(), seconds);
   list_cpu_started_ = processor_seconds();
   list_first_step_ = step_count_;
   list_timed_ = true;

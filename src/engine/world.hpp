@@ -25,6 +25,7 @@
 #include "engine/neighbor.hpp"
 #include "engine/pair_kernels.hpp"
 #include "engine/parallel.hpp"
+#include "engine/rebuild_tuner.hpp"
 #include "engine/thread_tuner.hpp"
 #include "engine/walls.hpp"
 
@@ -63,7 +64,8 @@ struct WorldSettings {
   NeighborSettings neighbor;
   // With two threads or more available: choose one thread or two, list by list, from the
   // processor time the steps get (ThreadTuner: on a machine whose other core is busy, one thread
-  // is faster; the same bits either way). Off: always two.
+  // is faster), and for the rebuilds of lists stepped on two, from the rebuilds' own times
+  // (RebuildTuner); the same bits either way. Off: always two.
   bool adapt_threads = true;
 };
 
@@ -271,6 +273,7 @@ class World {
   // One thread or two (settings_.adapt_threads): the choice for the current list, and when, at
   // what processor time and at which step the list began stepping.
   ThreadTuner tuner_;
+  RebuildTuner rebuild_tuner_;  // and for the rebuilds of lists stepped on two threads
   ThreadChoice choose_threads_;
   bool two_threads_ = true;
   bool list_timed_ = false;
