@@ -154,8 +154,9 @@ void World::in_region_order_joining_logged(const PairView& view, PairRunWith&& p
 // whole step is one parallel region in which threads 0 and 1 own the two regions of grains, their
 // pairs and their wall contacts through every pass, so that a region's data stay in its core's
 // cache; the pairs joining the regions are logged by thread 0 in the contact pass and fall to
-// thread 1 between barriers in the sweeps (run() keeps one region over many steps). Every sum is taken region by region and added in a fixed order: the result
-// does not depend on the number of threads.
+// thread 1 between barriers in the sweeps (run() keeps one region over many steps). Every sum is
+// taken region by region and added in a fixed order: the result does not depend on the number of
+// threads.
 void World::step(bool complete) {
   if (rebuild_due()) rebuild_lists();
   begin_step(complete);
@@ -442,7 +443,7 @@ void World::step_passes(bool team) {
   const bool implicit = settings_.integrator.scheme == Scheme::implicit_dashpots;
   const bool log_joining = team && log_joining_;
   // A region's springs need only its own gravity and wall contacts: no barrier before them (the
-  // joining pairs wait for both regions inside apply_springs).
+  // joining pairs wait for region 1's start, or for both regions, inside the contact pass).
   each_region([&](int r) {
     zero_sums(r);
     start_step(r);
@@ -468,8 +469,8 @@ void World::step_passes(bool team) {
 }
 
 // The step's sums that region r's thread adds to (its groups' and its wall contacts'; the
-// threads that visit the joining group also its sums), zeroed by that thread: zeroed by thread 0 for
-// both, a line would pass to the other core and back at every step.
+// threads that visit the joining group also its sums), zeroed by that thread: zeroed by thread 0
+// for both, a line would pass to the other core and back at every step.
 void World::zero_sums(int region) {
   const auto r = std::size_t(region);
   step_sums_[r].value = {};
