@@ -23,6 +23,12 @@ __attribute__((always_inline)) inline void prefetch_sweep(const PairView& p, std
                  p.gain_n, p.gain_t, p.dash_n, p.dash_t);
 }
 
+// What a sweep reads of the pairs [begin, end), all at once.
+__attribute__((always_inline)) inline void prefetch_sweep_run(const PairView& p, std::size_t begin, std::size_t end) {
+  prefetch_runs(begin, end, p.i, p.j, p.law, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_n, p.spring_t,
+                p.gain_n, p.gain_t, p.dash_n, p.dash_t);
+}
+
 // The finishing pass.
 __attribute__((always_inline)) inline void prefetch_finish(const PairView& p, std::size_t k) {
   prefetch_lines(k, p.i, p.j, p.law, p.xi, p.active, p.sliding, p.nx, p.ny, p.arm_i, p.arm_j, p.spring_t, p.dash_n,

@@ -33,4 +33,18 @@ __attribute__((always_inline)) inline void prefetch_lines(std::size_t k, const T
   (prefetch_line(arrays, k), ...);
 }
 
+// Every line of array[begin, end) asked for at once: a short run that the other core wrote last,
+// whose lines a pass would otherwise miss a block at a time, one wait after another.
+template <class T>
+__attribute__((always_inline)) inline void prefetch_run(const T* array, std::size_t begin, std::size_t end) {
+  if (begin >= end) return;
+  const std::uintptr_t first = reinterpret_cast<std::uintptr_t>(array + begin) & ~std::uintptr_t(63);
+  const std::uintptr_t last = reinterpret_cast<std::uintptr_t>(array + end);
+  for (std::uintptr_t at = first; at < last; at += 64) _mm_prefetch(reinterpret_cast<const char*>(at), _MM_HINT_T0);
+}
+template <class... T>
+__attribute__((always_inline)) inline void prefetch_runs(std::size_t begin, std::size_t end, const T*... arrays) {
+  (prefetch_run(arrays, begin, end), ...);
+}
+
 }  // namespace shearbox

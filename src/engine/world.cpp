@@ -1,6 +1,7 @@
 #include "engine/world.hpp"
 
 #include <emmintrin.h>
+#include <xmmintrin.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "engine/contact_solve.hpp"
 #include "engine/geometry.hpp"
 #include "engine/kernel_set.hpp"
+#include "engine/pair_prefetch.hpp"
 #include "engine/parallel.hpp"
 
 namespace shearbox {
@@ -96,6 +98,19 @@ std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
 // (alternated; region 1's passes 9.8 to 10.1 against 9.9 to 10.0 billion ticks, the joining
 // pairs' 0.59 against 0.68), the paper run 9.23 and 9.35 s against 9.44 and 9.85 s
 // (docs/performance.md, item 51).
+// The velocities of the joining pairs' grains in region `region`, every line asked for at once.
+// Forced inline for the reason prefetch.hpp gives: as a call, GCC dropped it.
+__attribute__((always_inline)) inline void World::prefetch_joining_grains(int region) const {
+  const auto [begin, end] = group_pairs(2);
+  const std::uint32_t* grain = (region == 0 ? pairs_.first : pairs_.second).data();
+  const Velocity* v = grains_.vel.data();
+  for (std::size_t k = begin; k < end; ++k) {
+    const Velocity& g = v[grain[k]];
+    _mm_prefetch(reinterpret_cast<const char*>(&g.vx), _MM_HINT_T0);
+    _mm_prefetch(reinterpret_cast<const char*>(&g.w), _MM_HINT_T0);  // a record may end on the next line
+  }
+}
+
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
@@ -105,11 +120,18 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
     return largest;
   }
   const int t = omp_get_thread_num();
+  // Region 0's grains that the joining pairs share were written last by the other thread (in
+  // the last sweep's joining group, and now in this one's): asked for at once.
+  if (t == 0) prefetch_joining_grains(0);
   if (t < 2) largest = in_group_order(pair_run, wall_visit, std::size_t(t));
   team_barrier_.wait(t);
-  if (t == joining_thread_) largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));  // 1 here
+  if (t == joining_thread_) {  // 1 here
+    prefetch_joining_grains(0);
+    largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));
+  }
   return largest;
 }
+
 
 // One group of in_colour_order().
 template <class PairRun, class WallVisit>
@@ -701,6 +723,12 @@ void World::solve_dashpots_implicit(bool team) {
     // Each thread's largest change of a sweep, double-buffered by the sweep's parity so that a
     // thread may start the next sweep while the other still reads this one's.
     const auto t = std::size_t(omp_get_thread_num());
+    // The joining pairs' arrays, which thread 0 wrote in the spring pass (log_joining_), asked
+    // for at once: they come while this thread sweeps its region.
+    if (log_joining_ && int(t) == joining_thread_) {
+      const auto [begin, end] = group_pairs(2);
+      prefetch_sweep_run(view, begin, end);
+    }
     for (int n = 0; n < set.max_sweeps; ++n) {
       const auto parity = std::size_t(n & 1);
       const double mine = in_colour_order(pair_run, wall_visit, true);

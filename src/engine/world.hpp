@@ -217,6 +217,7 @@ class World {
   void in_region_order_joining_logged(const PairView& view, PairRunWith&& pair_run_with, WallVisit&& wall_visit);
   // The thread that visits the joining pairs in the step's contact pass (and keeps their sums).
   int contact_pass_joining_thread() const { return log_joining_ ? 0 : joining_thread_; }
+  void prefetch_joining_grains(int region) const;
   // The widest kernels this processor runs, unless the settings ask for narrower (the same bits),
   // and their instruction set, which the neighbour search uses too.
   const KernelSet& kernels() const;
