@@ -86,18 +86,6 @@ std::pair<std::size_t, std::size_t> World::group_pairs(int g) const {
   return {colouring_.pair_offsets[colouring_.group_begin[g]], colouring_.pair_offsets[colouring_.group_begin[g + 1]]};
 }
 
-// Visits every candidate in the fixed colour order (Colouring): group by group, and within a
-// colour its pairs (handed to pair_run(begin, end, group)) then its wall contacts (one by one to
-// wall_visit(k)). In a team, threads 0 and 1 take the two regions at once (they share no grain)
-// and, after a barrier, thread 1 the group joining them; the caller puts a barrier after. Alone,
-// one thread runs it all. Either way the result is the same to the bit. Returns the largest value
-// this thread's visits returned.
-// Thread 1, not thread 0, because the joining pairs then write region 1's boundary grains and the
-// start of the joining group's part of each array from the core that writes the rest of them
-// at every sweep: in.shear2d implicit took 5.68 to 5.83 s against 5.87 to 5.91 s with thread 0
-// (alternated; region 1's passes 9.8 to 10.1 against 9.9 to 10.0 billion ticks, the joining
-// pairs' 0.59 against 0.68), the paper run 9.23 and 9.35 s against 9.44 and 9.85 s
-// (docs/performance.md, item 51).
 // The velocities of the joining pairs' grains in region `region`, every line asked for at once.
 // Forced inline for the reason prefetch.hpp gives: as a call, GCC dropped it.
 __attribute__((always_inline)) inline void World::prefetch_joining_grains(int region) const {
@@ -111,6 +99,18 @@ __attribute__((always_inline)) inline void World::prefetch_joining_grains(int re
   }
 }
 
+// Visits every candidate in the fixed colour order (Colouring): group by group, and within a
+// colour its pairs (handed to pair_run(begin, end, group)) then its wall contacts (one by one to
+// wall_visit(k)). In a team, threads 0 and 1 take the two regions at once (they share no grain)
+// and, after a barrier, thread 1 the group joining them; the caller puts a barrier after. Alone,
+// one thread runs it all. Either way the result is the same to the bit. Returns the largest value
+// this thread's visits returned.
+// Thread 1, not thread 0, because the joining pairs then write region 1's boundary grains and the
+// start of the joining group's part of each array from the core that writes the rest of them
+// at every sweep: in.shear2d implicit took 5.68 to 5.83 s against 5.87 to 5.91 s with thread 0
+// (alternated; region 1's passes 9.8 to 10.1 against 9.9 to 10.0 billion ticks, the joining
+// pairs' 0.59 against 0.68), the paper run 9.23 and 9.35 s against 9.44 and 9.85 s
+// (docs/performance.md, item 51).
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
   double largest = 0.0;
@@ -131,7 +131,6 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
   }
   return largest;
 }
-
 
 // One group of in_colour_order().
 template <class PairRun, class WallVisit>

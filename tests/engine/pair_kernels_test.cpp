@@ -123,13 +123,17 @@ void check(const KernelSet& kernels) {
                  (pass == Pass::fused ? " pass, fused" : " pass"));
     Bed at_once = make_bed(), logged = make_bed();
     const std::size_t n = at_once.pairs.size();
-    // Kept forces that extrapolate in some pairs and not in others (the bed's warm start is 0).
+    // Kept normal dashpot forces: 0.5 in the odd pairs, -0 in the even ones.
     Before before_at_once{{}, std::vector<float>(n), std::vector<float>(n)};
     for (std::size_t k = 0; k < n; ++k) before_at_once.dash_n[k] = k % 2 ? 0.5f : -0.0f;
     Before before_logged = before_at_once;
     if (pass == Pass::fused) {  // the fused pass finishes what a plain pass left
       contact_pass(at_once, t, contact, Pass::plain, kernels, false, before_at_once);
       contact_pass(logged, t, contact, Pass::plain, kernels, false, before_logged);
+      // A warm start of 0.4 in the odd pairs, which the fused spring pass extrapolates (it changed
+      // by less than half of itself since 0.5), and 0 in the even ones, which it keeps.
+      for (Bed* b : {&at_once, &logged})
+        for (std::size_t k = 0; k < n; ++k) b->pairs.dash_n[k] = k % 2 ? 0.4 : 0.0;
     }
     contact_pass(at_once, t, contact, pass, kernels, false, before_at_once);
     contact_pass(logged, t, contact, pass, kernels, true, before_logged);
