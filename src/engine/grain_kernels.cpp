@@ -9,6 +9,7 @@ void start_grains_scalar(Velocity* vel, Velocity* vel_old, std::size_t begin, st
     vel_old[i] = vel[i];
     vel[i].vx += dt * g.x;
     vel[i].vy += dt * g.y;
+    vel[i].moved = 0.0;
   }
 }
 

@@ -1,5 +1,6 @@
 // grain_kernels.hpp's passes four grains at a time with AVX2, for processors without AVX-512
-// (grain_kernels_avx512.cpp takes eight). Four velocities are 12 doubles, four positions 8.
+// (grain_kernels_avx512.cpp takes eight). A velocity is four doubles (vx, vy, w and the sweeps'
+// record of its changes), a position two: four grains are four and two vectors.
 #include <immintrin.h>
 
 #include <algorithm>
@@ -9,27 +10,25 @@
 
 namespace shearbox {
 
-static_assert(sizeof(Velocity) == 3 * sizeof(double) && sizeof(Position) == 2 * sizeof(double),
-              "grains are read as 3 and 2 doubles");
+static_assert(sizeof(Velocity) == 4 * sizeof(double) && sizeof(Position) == 2 * sizeof(double),
+              "grains are read as 4 and 2 doubles");
 
 SHEARBOX_AVX2 void start_grains_avx2(Velocity* vel, Velocity* vel_old, std::size_t begin, std::size_t end, double dt,
                                      Vec2 g) {
-  // Four velocities are 12 doubles, vx vy w vx vy w ...: three vectors whose lanes of vx and vy
-  // take the gravity step (the spins' lanes are left as they are, not added a zero: -0 + 0 is +0).
+  // A velocity is one vector, vx vy w moved: its lanes of vx and vy take the gravity step (the
+  // spin's is left as it is, not added a zero: -0 + 0 is +0) and the step's record of changes
+  // starts at 0.
   const double gx = dt * g.x, gy = dt * g.y;
-  const __m256d g0 = _mm256_set_pd(gx, 0, gy, gx), g1 = _mm256_set_pd(gy, gx, 0, gy), g2 = _mm256_set_pd(0, gy, gx, 0);
+  const __m256d step = _mm256_set_pd(0, 0, gy, gx), zero = _mm256_setzero_pd();
   std::size_t i = begin;
   for (; i + 4 <= end; i += 4) {
     double* v = &vel[i].vx;
     double* old = &vel_old[i].vx;
-    const __m256d a = _mm256_loadu_pd(v), b = _mm256_loadu_pd(v + 4), c = _mm256_loadu_pd(v + 8);
-    _mm256_storeu_pd(old, a);
-    _mm256_storeu_pd(old + 4, b);
-    _mm256_storeu_pd(old + 8, c);
-    // Blend immediates, lane k = bit k: 0b1011 is vx, vy and vx; 0b1101 vy, vx and vy; 0b0110 vx and vy.
-    _mm256_storeu_pd(v, _mm256_blend_pd(a, _mm256_add_pd(a, g0), 0b1011));
-    _mm256_storeu_pd(v + 4, _mm256_blend_pd(b, _mm256_add_pd(b, g1), 0b1101));
-    _mm256_storeu_pd(v + 8, _mm256_blend_pd(c, _mm256_add_pd(c, g2), 0b0110));
+    for (int k = 0; k < 4; ++k) {
+      const __m256d a = _mm256_loadu_pd(v + 4 * k);
+      _mm256_storeu_pd(old + 4 * k, a);
+      _mm256_storeu_pd(v + 4 * k, _mm256_blend_pd(_mm256_blend_pd(a, _mm256_add_pd(a, step), 0b0011), zero, 0b1000));
+    }
   }
   start_grains_scalar(vel, vel_old, i, end, dt, g);
 }
@@ -42,9 +41,12 @@ SHEARBOX_AVX2 DriftResult drift_grains_avx2(Position* pos, double* angle, const 
   for (; i + 4 <= end; i += 4) {
     const double* v = &vel[i].vx;
     // (vx, vy) of grains 0-1 and 2-3, laid out as the positions, and the four spins.
-    const __m256d v_lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(v)), _mm_loadu_pd(v + 3), 1);
-    const __m256d v_hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(v + 6)), _mm_loadu_pd(v + 9), 1);
-    const __m256d w = _mm256_set_pd(v[11], v[8], v[5], v[2]);
+    const __m256d a = _mm256_loadu_pd(v), b = _mm256_loadu_pd(v + 4), c = _mm256_loadu_pd(v + 8),
+                  d = _mm256_loadu_pd(v + 12);
+    const __m256d v_lo = _mm256_permute2f128_pd(a, b, 0x20), v_hi = _mm256_permute2f128_pd(c, d, 0x20);
+    // (w, moved) of grains 0, 1 and 2, 3, then the spins w0 w2 w1 w3 put in order.
+    const __m256d w_ab = _mm256_permute2f128_pd(a, b, 0x31), w_cd = _mm256_permute2f128_pd(c, d, 0x31);
+    const __m256d w = _mm256_permute4x64_pd(_mm256_unpacklo_pd(w_ab, w_cd), 0b11011000);
     double* p = &pos[i].x;
     const __m256d p_lo = _mm256_add_pd(_mm256_loadu_pd(p), _mm256_mul_pd(step, v_lo));
     const __m256d p_hi = _mm256_add_pd(_mm256_loadu_pd(p + 4), _mm256_mul_pd(step, v_hi));

@@ -1,5 +1,6 @@
-// grain_kernels.hpp's passes eight grains at a time. A velocity is three doubles, a position two:
-// eight grains are three and two vectors, de-interleaved with permutes.
+// grain_kernels.hpp's passes eight grains at a time. A velocity is four doubles (vx, vy, w and the
+// sweeps' record of its changes), a position two: eight grains are four and two vectors,
+// de-interleaved with permutes.
 #include <immintrin.h>
 
 #include <algorithm>
@@ -9,29 +10,26 @@
 
 namespace shearbox {
 
-static_assert(sizeof(Velocity) == 3 * sizeof(double) && sizeof(Position) == 2 * sizeof(double),
-              "grains are read as 3 and 2 doubles");
+static_assert(sizeof(Velocity) == 4 * sizeof(double) && sizeof(Position) == 2 * sizeof(double),
+              "grains are read as 4 and 2 doubles");
 
 SHEARBOX_AVX512 void start_grains_avx512(Velocity* vel, Velocity* vel_old, std::size_t begin, std::size_t end,
                                          double dt, Vec2 g) {
-  // Eight velocities are 24 doubles, vx vy w vx vy w ...: three vectors whose lanes of vx and vy
-  // take the gravity step (the spins' lanes are left alone, not added a zero: -0 + 0 is +0).
+  // Two velocities are one vector, vx vy w moved vx vy w moved: its lanes of vx and vy take the
+  // gravity step (the spins' are left as they are, not added a zero: -0 + 0 is +0) and the
+  // step's records of changes start at 0.
   const double gx = dt * g.x, gy = dt * g.y;
-  const __m512d g0 = _mm512_set_pd(gy, gx, 0, gy, gx, 0, gy, gx);  // lanes 7..0 of doubles 0..7
-  const __m512d g1 = _mm512_set_pd(gx, 0, gy, gx, 0, gy, gx, 0);   // doubles 8..15
-  const __m512d g2 = _mm512_set_pd(0, gy, gx, 0, gy, gx, 0, gy);   // doubles 16..23
-  const __mmask8 m0 = 0b11011011, m1 = 0b10110110, m2 = 0b01101101;
+  const __m512d step = _mm512_set_pd(0, 0, gy, gx, 0, 0, gy, gx);  // lanes 7..0
+  const __mmask8 xy = 0b00110011, kept = 0b01110111;
   std::size_t i = begin;
   for (; i + 8 <= end; i += 8) {
     double* v = &vel[i].vx;
     double* old = &vel_old[i].vx;
-    const __m512d a = _mm512_loadu_pd(v), b = _mm512_loadu_pd(v + 8), c = _mm512_loadu_pd(v + 16);
-    _mm512_storeu_pd(old, a);
-    _mm512_storeu_pd(old + 8, b);
-    _mm512_storeu_pd(old + 16, c);
-    _mm512_storeu_pd(v, _mm512_mask_add_pd(a, m0, a, g0));
-    _mm512_storeu_pd(v + 8, _mm512_mask_add_pd(b, m1, b, g1));
-    _mm512_storeu_pd(v + 16, _mm512_mask_add_pd(c, m2, c, g2));
+    for (int k = 0; k < 4; ++k) {
+      const __m512d a = _mm512_loadu_pd(v + 8 * k);
+      _mm512_storeu_pd(old + 8 * k, a);
+      _mm512_storeu_pd(v + 8 * k, _mm512_maskz_mov_pd(kept, _mm512_mask_add_pd(a, xy, a, step)));
+    }
   }
   start_grains_scalar(vel, vel_old, i, end, dt, g);
 }
@@ -39,18 +37,19 @@ SHEARBOX_AVX512 void start_grains_avx512(Velocity* vel, Velocity* vel_old, std::
 SHEARBOX_AVX512 DriftResult drift_grains_avx512(Position* pos, double* angle, const Velocity* vel,
                                                 const Position* ref, std::size_t begin, std::size_t end, double dt) {
   const __m512d step = _mm512_set1_pd(dt);
-  // From the three velocity vectors: (vx, vy) of grains 0-3 and 4-7, laid out as the positions,
+  // From the four velocity vectors: (vx, vy) of grains 0-3 and 4-7, laid out as the positions,
   // and the eight spins.
-  const __m512i xy_lo = _mm512_set_epi64(10, 9, 7, 6, 4, 3, 1, 0), xy_hi = _mm512_set_epi64(14, 13, 11, 10, 8, 7, 5, 4);
-  const __m512i w_ab = _mm512_set_epi64(0, 0, 0, 14, 11, 8, 5, 2), w_c = _mm512_set_epi64(15, 12, 9, 4, 3, 2, 1, 0);
+  const __m512i xy_of = _mm512_set_epi64(13, 12, 9, 8, 5, 4, 1, 0), w_of = _mm512_set_epi64(14, 10, 6, 2, 14, 10, 6, 2);
   const __m512i even = _mm512_set_epi64(14, 12, 10, 8, 6, 4, 2, 0), odd = _mm512_set_epi64(15, 13, 11, 9, 7, 5, 3, 1);
   __m512d any = _mm512_setzero_pd(), largest = _mm512_setzero_pd();
   std::size_t i = begin;
   for (; i + 8 <= end; i += 8) {
     const double* v = &vel[i].vx;
-    const __m512d a = _mm512_loadu_pd(v), b = _mm512_loadu_pd(v + 8), c = _mm512_loadu_pd(v + 16);
-    const __m512d v_lo = _mm512_permutex2var_pd(a, xy_lo, b), v_hi = _mm512_permutex2var_pd(b, xy_hi, c);
-    const __m512d w = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, w_ab, b), w_c, c);
+    const __m512d a = _mm512_loadu_pd(v), b = _mm512_loadu_pd(v + 8), c = _mm512_loadu_pd(v + 16),
+                  d = _mm512_loadu_pd(v + 24);
+    const __m512d v_lo = _mm512_permutex2var_pd(a, xy_of, b), v_hi = _mm512_permutex2var_pd(c, xy_of, d);
+    // The spins of grains 0-3 in lanes 0-3 and of 4-7 in lanes 4-7.
+    const __m512d w = _mm512_mask_blend_pd(0xf0, _mm512_permutex2var_pd(a, w_of, b), _mm512_permutex2var_pd(c, w_of, d));
     double* p = &pos[i].x;
     const __m512d p_lo = _mm512_add_pd(_mm512_loadu_pd(p), _mm512_mul_pd(step, v_lo));
     const __m512d p_hi = _mm512_add_pd(_mm512_loadu_pd(p + 8), _mm512_mul_pd(step, v_hi));

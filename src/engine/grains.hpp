@@ -11,6 +11,11 @@ struct Velocity {
   double vx = 0.0;  // m/s
   double vy = 0.0;  // m/s
   double w = 0.0;   // spin, rad/s, counter-clockwise positive
+  // Within the implicit scheme's sweeps, the sum of this grain's velocity changes, |dvx| + |dvy|
+  // + r |dw| (m/s), which tells a sweep which contacts it can leave out (World::solve_dashpots_
+  // implicit). It rides in the velocity's own line, where the sweep reads and writes it with the
+  // spin at no extra access; nothing else reads it.
+  double moved = 0.0;
 };
 
 struct InverseMass {

@@ -150,7 +150,35 @@ void explicit_pairs_fused_scalar(const PairView& p, std::size_t begin, std::size
   }
 }
 
-double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
+// A block's pairs [begin, end) can be left out of this sweep when, for each active one, its grains'
+// recorded changes have grown by less than skip_below since its last visit: |dvx| + |dvy| + r |dw|
+// of each grain bounds the change of the pair's relative velocity (normal and tangential, the
+// lever arms being at most the radii), and right after its visit a pair's implicit dashpot solves
+// its two-body problem exactly, so the visit it is spared would change that velocity by less.
+bool block_unchanged(const PairView& p, std::size_t begin, std::size_t end) {
+  for (std::size_t n = begin; n < end; ++n) {
+    if (!p.active[n]) continue;
+    const double since = (p.vel[p.i[n]].moved + p.vel[p.j[n]].moved) - p.seen[n];
+    if (!(since < p.skip_below)) return false;
+  }
+  return true;
+}
+
+namespace {
+
+// Velocity::moved of both grains grown by a visit's impulse, and their sum kept as the pair's seen.
+// r |dw| = r arm |dt d_t| / I <= 2 |dt d_t| / m for a disk (I = m r^2 / 2, arm <= r), so the
+// spin's part needs no radius.
+inline void record_visit(const PairView& p, std::size_t n, const ContactFrame& f, double d_n, double d_t) {
+  const std::uint32_t i = p.i[n], j = p.j[n];
+  const double px = p.dt * (-d_n * f.nx - d_t * f.ny), py = p.dt * (-d_n * f.ny + d_t * f.nx);
+  const double size = (std::abs(px) + std::abs(py)) + 2.0 * std::abs(p.dt * d_t);
+  p.vel[i].moved += p.inverse[i].mass * size;
+  p.vel[j].moved += p.inverse[j].mass * size;
+  p.seen[n] = p.vel[i].moved + p.vel[j].moved;
+}
+
+double sweep_block_scalar(const PairView& p, std::size_t begin, std::size_t end) {
   double largest = 0.0;
   for (std::size_t n = begin; n < end; ++n) {
     if (!p.active[n]) continue;
@@ -160,9 +188,24 @@ double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end)
     const double w_n = qi.mass + qj.mass;  // as the spring pass found them: the same bits
     const double w_t = w_n + f.arm_i * f.arm_i * qi.inertia + f.arm_j * f.arm_j * qj.inertia;
     const ContactSprings s{p.spring_n[n], p.spring_t[n], p.gain_n[n], p.gain_t[n], w_n, w_t};
+    const double dn0 = p.dash_n[n], dt0 = p.dash_t[n];
     const double change = solve_contact(f, s, p.laws[p.law[n]], {p.dash_n[n], p.dash_t[n], p.sliding[n]},
                                         Body{&p.vel[i], qi.mass, qi.inertia}, Body{&p.vel[j], qj.mass, qj.inertia}, p.dt);
+    if (p.seen) record_visit(p, n, f, p.dash_n[n] - dn0, p.dash_t[n] - dt0);
     largest = std::max(largest, change);
+  }
+  return largest;
+}
+
+}  // namespace
+
+double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end) {
+  if (!p.seen) return sweep_block_scalar(p, begin, end);
+  double largest = 0.0;
+  for (std::size_t b = begin; b < end; b += kSkipBlock) {
+    const std::size_t e = std::min(end, b + kSkipBlock);
+    if (p.skip_below > 0.0 && block_unchanged(p, b, e)) continue;
+    largest = std::max(largest, sweep_block_scalar(p, b, e));
   }
   return largest;
 }

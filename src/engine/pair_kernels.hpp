@@ -70,6 +70,12 @@ struct PairView {
   // here instead of adding them to vel (the grains' velocities are then not written).
   const ImpulseLog* log = nullptr;
   bool prefetch = false;  // the list has kPrefetchPairs candidates or more
+  // The sweeps' record of what changed (IntegratorSettings::skip_unchanged): set, each visit adds
+  // its impulse's size to both grains' Velocity::moved and keeps their sum in seen, and a block of
+  // kSkipBlock pairs whose grains' moved have grown by less than skip_below since is left out
+  // (skip_below <= 0: none is).
+  double* seen = nullptr;
+  double skip_below = 0.0;
 
   static PairView of(ContactSet& pairs, Grains& grains, const ContactLawTable& laws, double dt, bool warm_start,
                      const Velocity* vel_start = nullptr);
@@ -90,10 +96,15 @@ void explicit_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end
 void explicit_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 void explicit_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end);
 
-// One visit of every active pair in [begin, end); returns the largest velocity change, m/s.
+// One visit of every active pair in [begin, end); returns the largest velocity change, m/s. With
+// p.seen set, the pairs go in blocks of kSkipBlock from begin (the last one shorter), and a block
+// is left out when block_unchanged() says so: the unit is the same for every kernel, so that all
+// give the same bits.
+constexpr std::size_t kSkipBlock = 8;
 double sweep_pairs_scalar(const PairView& p, std::size_t begin, std::size_t end);
 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end);
 double sweep_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end);
+bool block_unchanged(const PairView& p, std::size_t begin, std::size_t end);
 
 // The energy terms of the finishing pass, lane by lane: contact k of a run that starts at
 // `origin` adds to lane (k - origin) % 8, and the lanes are added in order at the end. So the

@@ -25,7 +25,7 @@
 
 namespace shearbox {
 
-static_assert(sizeof(Velocity) == 3 * sizeof(double), "velocities are read as 3 doubles a grain");
+static_assert(sizeof(Velocity) == 4 * sizeof(double), "velocities are read as 4 doubles a grain");
 static_assert(sizeof(Position) == 2 * sizeof(double) && sizeof(InverseMass) == 2 * sizeof(double),
               "positions and inverse masses are read as 2 doubles a grain");
 static_assert(sizeof(ContactLaw) == 5 * sizeof(double), "laws are gathered as 5 doubles a law");
@@ -122,8 +122,8 @@ struct Velocities4 {
   V4 x, y, w;
 };
 KERNEL Velocities4 load_velocities(const Velocity* vel, const std::uint32_t* g) {
-  const Pairs4 xy = load_pairs<3>(&vel->vx, g);
-  return {xy.x, xy.y, load_scattered(&vel->w, g, 3)};
+  const Pairs4 xy = load_pairs<4>(&vel->vx, g);
+  return {xy.x, xy.y, load_scattered(&vel->w, g, 4)};
 }
 // Four lanes at once when all four are written (most blocks: the pairs touching lead each colour),
 // else lane by lane through memory.
@@ -153,6 +153,19 @@ KERNEL void store_velocities(Velocity* vel, const std::uint32_t* g, M4 m, const 
     _mm_storeu_pd(&out.vx, _mm_load_pd(xy + kAt[k]));
     out.w = w[k];
   }
+}
+
+// The first two doubles of four records `Stride` doubles long (lanes not in m: not written), as
+// load_pairs() reads them.
+template <int Stride>
+KERNEL void store_pairs(double* base, const std::uint32_t* g, M4 m, const Pairs4& v) {
+  const V4 even = _mm256_unpacklo_pd(v.x, v.y), odd = _mm256_unpackhi_pd(v.x, v.y);  // x0 y0 x2 y2, x1 y1 x3 y3
+  const int lanes = bits(m);
+  auto at = [&](int k) { return base + std::size_t(g[k]) * Stride; };
+  if (lanes & 1) _mm_storeu_pd(at(0), _mm256_castpd256_pd128(even));
+  if (lanes & 2) _mm_storeu_pd(at(1), _mm256_castpd256_pd128(odd));
+  if (lanes & 4) _mm_storeu_pd(at(2), _mm256_extractf128_pd(even, 1));
+  if (lanes & 8) _mm_storeu_pd(at(3), _mm256_extractf128_pd(odd, 1));
 }
 
 // The laws of four pairs: broadcast when they share one (the usual case), gathered otherwise.
@@ -430,11 +443,22 @@ KERNEL void finish_block(const PairView& p, std::size_t k, Sums4& sums, const Ve
 }
 
 // One visit of the four pairs from n (solve_contact()); folds their velocity changes into largest.
+// block_unchanged() for the four pairs from n: whether the active ones may be left out.
+KERNEL bool unchanged4(const PairView& p, std::size_t n) {
+  const M4 m = load_mask(p.active + n);
+  const V4 moved_i = load_scattered(&p.vel->moved, p.i + n, 4), moved_j = load_scattered(&p.vel->moved, p.j + n, 4);
+  const V4 since = sub(add(moved_i, moved_j), load(p.seen + n));
+  return (bits(both(m, compare<_CMP_LT_OQ>(since, set1(p.skip_below)))) == bits(m));
+}
+
 KERNEL void sweep4(const PairView& p, std::size_t n, V4& largest) {
   const V4 dt = set1(p.dt), zero = _mm256_setzero_pd();
   const M4 m = load_mask(p.active + n);
   if (bits(m) == 0) return;
-  Velocities4 a = load_velocities(p.vel, p.i + n), b = load_velocities(p.vel, p.j + n);
+  // Each grain's spin and its record of changes (Velocity::moved) come in one load.
+  const Pairs4 spin_i = load_pairs<4>(&p.vel->w, p.i + n), spin_j = load_pairs<4>(&p.vel->w, p.j + n);
+  const Pairs4 xy_i = load_pairs<4>(&p.vel->vx, p.i + n), xy_j = load_pairs<4>(&p.vel->vx, p.j + n);
+  Velocities4 a{xy_i.x, xy_i.y, spin_i.x}, b{xy_j.x, xy_j.y, spin_j.x};
   const Inertia4 q = load_inertia(p, n);
   const Laws4 law = laws_of(p, n);
   const V4 nx = load(p.nx + n), ny = load(p.ny + n);
@@ -461,8 +485,19 @@ KERNEL void sweep4(const PairView& p, std::size_t n, V4& largest) {
   store_masked(p.dash_t + n, m, dash_t);
   store_bytes(p.sliding + n, (load_bytes(p.sliding + n) & mask_bytes(none_of(m))) | mask_bytes(both(slides, m)));
   add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, d_n, d_t);
-  store_velocities(p.vel, p.i + n, m, a);
-  store_velocities(p.vel, p.j + n, m, b);
+  Pairs4 moved_i{a.w, spin_i.y}, moved_j{b.w, spin_j.y};
+  if (p.seen) {  // record_visit()
+    const V4 px = mul(dt, sub(mul(neg(d_n), nx), mul(d_t, ny)));
+    const V4 py = mul(dt, add(mul(neg(d_n), ny), mul(d_t, nx)));
+    const V4 size = add(add(abs(px), abs(py)), mul(set1(2.0), abs(mul(dt, d_t))));
+    moved_i.y = add(moved_i.y, mul(q.im, size));
+    moved_j.y = add(moved_j.y, mul(q.jm, size));
+    store_masked(p.seen + n, m, add(moved_i.y, moved_j.y));
+  }
+  store_pairs<4>(&p.vel->vx, p.i + n, m, {a.x, a.y});
+  store_pairs<4>(&p.vel->w, p.i + n, m, moved_i);
+  store_pairs<4>(&p.vel->vx, p.j + n, m, {b.x, b.y});
+  store_pairs<4>(&p.vel->w, p.j + n, m, moved_j);
   const V4 change = mul(dt, std_max(mul(abs(d_n), w_n), mul(abs(d_t), w_t)));
   largest = blend(m, largest, std_max(largest, change));
 }
@@ -521,18 +556,28 @@ SHEARBOX_AVX2 void explicit_pairs_fused_avx2(const PairView& p, std::size_t begi
   explicit_pairs_fused_scalar(p, k, end, begin, sums);
 }
 
+// A block left out (PairView::seen) is eight pairs, two of four here; the last, shorter block is
+// decided as a whole, before any of its pairs is visited.
 SHEARBOX_AVX2 double sweep_pairs_avx2(const PairView& p, std::size_t begin, std::size_t end) {
+  static_assert(kSkipBlock == 8, "a block left out is two vectors of pairs");
+  const bool skipping = p.seen && p.skip_below > 0.0;
   V4 largest = _mm256_setzero_pd();
   std::size_t n = begin;
   for (; n + 8 <= end; n += 8) {
     if (p.prefetch) prefetch_sweep(p, n);
+    if (skipping && unchanged4(p, n) && unchanged4(p, n + 4)) continue;
     sweep4(p, n, largest);
     sweep4(p, n + 4, largest);
   }
-  if (n + 4 <= end) sweep4(p, n, largest), n += 4;
+  PairView rest = p;
+  if (skipping && n < end) {
+    if (block_unchanged(p, n, end)) n = end;
+    rest.skip_below = 0.0;  // decided
+  }
+  if (n + 4 <= end) sweep4(rest, n, largest), n += 4;
   alignas(32) double lanes[4];
   store(lanes, largest);
-  double result = sweep_pairs_scalar(p, n, end);
+  double result = sweep_pairs_scalar(rest, n, end);
   for (double x : lanes) result = std::max(result, x);
   return result;
 }

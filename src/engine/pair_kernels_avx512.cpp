@@ -20,7 +20,7 @@
 
 namespace shearbox {
 
-static_assert(sizeof(Velocity) == 3 * sizeof(double), "velocities are read as 3 doubles a grain");
+static_assert(sizeof(Velocity) == 4 * sizeof(double), "velocities are read as 4 doubles a grain");
 static_assert(sizeof(Position) == 2 * sizeof(double) && sizeof(InverseMass) == 2 * sizeof(double),
               "positions and inverse masses are read as 2 doubles a grain");
 static_assert(sizeof(ContactLaw) == 5 * sizeof(double), "laws are gathered as 5 doubles a law");
@@ -88,8 +88,8 @@ SHEARBOX_AVX512 inline __m512d load_scattered(const double* base, const std::uin
   return _mm512_insertf64x4(_mm512_castpd256_pd512(lo), hi, 1);
 }
 SHEARBOX_AVX512 inline Velocities8 load_velocities(const Velocity* vel, const std::uint32_t* g) {
-  const Pairs8 xy = load_pairs<3>(&vel->vx, g);
-  return {xy.x, xy.y, load_scattered(&vel->w, g, 3)};
+  const Pairs8 xy = load_pairs<4>(&vel->vx, g);
+  return {xy.x, xy.y, load_scattered(&vel->w, g, 4)};
 }
 SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t* g, __mmask8 m, const Velocities8& v) {
   const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
@@ -102,6 +102,20 @@ SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t*
     Velocity& out = vel[g[k]];
     _mm_storeu_pd(&out.vx, _mm_load_pd(xy + 2 * k));
     out.w = w[k];
+  }
+}
+
+// The first two doubles of eight records `Stride` doubles long (masked lanes: not written), as
+// load_pairs() reads them.
+template <int Stride>
+SHEARBOX_AVX512 inline void store_pairs(double* base, const std::uint32_t* g, __mmask8 m, const Pairs8& v) {
+  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+  alignas(64) double xy[16];
+  _mm512_store_pd(xy, _mm512_permutex2var_pd(v.x, first, v.y));
+  _mm512_store_pd(xy + 8, _mm512_permutex2var_pd(v.x, second, v.y));
+  for (unsigned k = 0; k < 8; ++k) {
+    if (!(m >> k & 1u)) continue;
+    _mm_storeu_pd(base + std::size_t(g[k]) * Stride, _mm_load_pd(xy + 2 * k));
   }
 }
 
@@ -435,14 +449,24 @@ SHEARBOX_AVX512 void spring_pairs_fused_avx512(const PairView& p, std::size_t be
 }
 
 SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, std::size_t end) {
-  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd();
+  static_assert(kSkipBlock == 8, "a block left out is one vector of pairs");
+  const __m512d dt = _mm512_set1_pd(p.dt), zero = _mm512_setzero_pd(), two = _mm512_set1_pd(2.0);
+  const bool skipping = p.seen && p.skip_below > 0.0;
+  const __m512d skip_below = _mm512_set1_pd(p.skip_below);
   __m512d largest = zero;
   std::size_t n = begin;
   for (; n + 8 <= end; n += 8) {
     if (p.prefetch) prefetch_sweep(p, n);
     const __mmask8 m = load_mask(p.active + n);
     if (m == 0) continue;
-    Velocities8 a = load_velocities(p.vel, p.i + n), b = load_velocities(p.vel, p.j + n);
+    // Each grain's spin and its record of changes (Velocity::moved) come in one load.
+    const Pairs8 spin_i = load_pairs<4>(&p.vel->w, p.i + n), spin_j = load_pairs<4>(&p.vel->w, p.j + n);
+    if (skipping) {  // block_unchanged()
+      const __m512d since = _mm512_sub_pd(_mm512_add_pd(spin_i.y, spin_j.y), _mm512_loadu_pd(p.seen + n));
+      if ((_mm512_cmp_pd_mask(since, skip_below, _CMP_LT_OQ) & m) == m) continue;
+    }
+    const Pairs8 xy_i = load_pairs<4>(&p.vel->vx, p.i + n), xy_j = load_pairs<4>(&p.vel->vx, p.j + n);
+    Velocities8 a{xy_i.x, xy_i.y, spin_i.x}, b{xy_j.x, xy_j.y, spin_j.x};
     const Inertia8 q = load_inertia(p, n);
     const Laws8 law = load_laws(p.laws, load_u32(p.law + n), m);
     const __m512d nx = _mm512_loadu_pd(p.nx + n), ny = _mm512_loadu_pd(p.ny + n);
@@ -474,8 +498,20 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
     store_bytes(p.sliding + n, (load_bytes(p.sliding + n) & mask_bytes(static_cast<__mmask8>(~m))) |
                                    mask_bytes(slides & m));
     add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, d_n, d_t);
-    store_velocities(p.vel, p.i + n, m, a);
-    store_velocities(p.vel, p.j + n, m, b);
+    Pairs8 moved_i{a.w, spin_i.y}, moved_j{b.w, spin_j.y};
+    if (p.seen) {  // record_visit()
+      const __m512d px = _mm512_mul_pd(dt, _mm512_sub_pd(_mm512_mul_pd(neg(d_n), nx), _mm512_mul_pd(d_t, ny)));
+      const __m512d py = _mm512_mul_pd(dt, _mm512_add_pd(_mm512_mul_pd(neg(d_n), ny), _mm512_mul_pd(d_t, nx)));
+      const __m512d size =
+          _mm512_add_pd(_mm512_add_pd(abs(px), abs(py)), _mm512_mul_pd(two, abs(_mm512_mul_pd(dt, d_t))));
+      moved_i.y = _mm512_add_pd(moved_i.y, _mm512_mul_pd(q.im, size));
+      moved_j.y = _mm512_add_pd(moved_j.y, _mm512_mul_pd(q.jm, size));
+      _mm512_mask_storeu_pd(p.seen + n, m, _mm512_add_pd(moved_i.y, moved_j.y));
+    }
+    store_pairs<4>(&p.vel->vx, p.i + n, m, {a.x, a.y});
+    store_pairs<4>(&p.vel->w, p.i + n, m, moved_i);
+    store_pairs<4>(&p.vel->vx, p.j + n, m, {b.x, b.y});
+    store_pairs<4>(&p.vel->w, p.j + n, m, moved_j);
     const __m512d change = _mm512_mul_pd(dt, std_max(_mm512_mul_pd(abs(d_n), w_n), _mm512_mul_pd(abs(d_t), w_t)));
     largest = _mm512_mask_mov_pd(largest, m, std_max(largest, change));
   }

@@ -238,6 +238,7 @@ void World::rebuild_lists() {
   std::vector<float>().swap(dash_before_n_);
   std::vector<float>().swap(dash_before_t_);
   std::vector<Velocity>().swap(vel_before_);
+  std::vector<double>().swap(pair_seen_);
   dash_before_step_ = kNoStep;
   const bool reordered =
       neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_, kernel_isa());
@@ -311,6 +312,7 @@ void World::begin_step(bool complete) {
     dash_before_t_.resize(pairs_.size());
     dash_before_step_ = step_count_;
   }
+  if (implicit && integ.skip_unchanged) pair_seen_.resize(pairs_.size());
 }
 
 // Each wall's view written only where it differs, so that an unchanged view stays in the caches
@@ -696,10 +698,19 @@ void World::extrapolate_dashpots(int group) {
 void World::solve_dashpots_implicit(bool team) {
   const double dt = settings_.dt;
   const IntegratorSettings& set = settings_.integrator;
-  const PairView view = PairView::of(pairs_, grains_, laws_, dt, set.warm_start);
+  // With skip_unchanged, every sweep but the first leaves out the blocks of pairs whose grains
+  // changed by less than the tolerance since the block's visit (PairView::seen): such a visit
+  // would change its pairs' velocities by less than the tolerance, the sweeps' own criterion.
+  // The wall contacts are few: always visited, their changes recorded for the pairs' tests.
+  const bool record = set.skip_unchanged;
+  PairView first_view = PairView::of(pairs_, grains_, laws_, dt, set.warm_start);
+  if (record) first_view.seen = pair_seen_.data();
+  PairView later_view = first_view;
+  if (record) later_view.skip_below = set.tolerance;
   const KernelSet& kernels = this->kernels();
+  int sweep = 0;
   auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
-    return kernels.sweep_pairs(view, begin, end);
+    return kernels.sweep_pairs(sweep == 0 ? first_view : later_view, begin, end);
   };
   Grains& g = grains_;
   ContactSet& w = wall_contacts_;
@@ -707,10 +718,13 @@ void World::solve_dashpots_implicit(bool team) {
     if (!w.active[k]) return 0.0;
     const std::uint32_t i = w.first[k];
     Velocity wall_velocity = wall_views_[w.second[k]].velocity;
-    return solve_contact(frame_of(w, k), wall_springs_of(w, k, g.inverse[i]), laws_.at(w.law[k]), dashpots_of(w, k),
-                         grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt);
+    Velocity& v = g.vel[i];
+    const Velocity before = v;
+    const double change = solve_contact(frame_of(w, k), wall_springs_of(w, k, g.inverse[i]), laws_.at(w.law[k]),
+                                        dashpots_of(w, k), grain_body(g, i), Body{&wall_velocity, 0.0, 0.0}, dt);
+    if (record) v.moved += (std::abs(v.vx - before.vx) + std::abs(v.vy - before.vy)) + g.radius[i] * std::abs(v.w - before.w);
+    return change;
   };
-  int sweep = 0;
   double residual = 0.0;
   if (!team) {
     while (sweep < set.max_sweeps) {
@@ -726,15 +740,15 @@ void World::solve_dashpots_implicit(bool team) {
     // for at once: they come while this thread sweeps its region.
     if (log_joining_ && int(t) == joining_thread_) {
       const auto [begin, end] = group_pairs(2);
-      prefetch_sweep_run(view, begin, end);
+      prefetch_sweep_run(first_view, begin, end);
     }
-    for (int n = 0; n < set.max_sweeps; ++n) {
-      const auto parity = std::size_t(n & 1);
+    while (sweep < set.max_sweeps) {
+      const auto parity = std::size_t(sweep & 1);
       const double mine = in_colour_order(pair_run, wall_visit, true);
       if (t < 2) sweep_largest_[t].value[parity] = mine;
       team_barrier_.wait(int(t));
       const double res = std::max(sweep_largest_[0].value[parity], sweep_largest_[1].value[parity]);
-      sweep = n + 1;
+      ++sweep;
       residual = res;
       if (res <= set.tolerance) break;  // both threads see the same res and stop together
     }

@@ -44,6 +44,9 @@ struct IntegratorSettings {
   bool extrapolate_warm_start = true;  // ... extrapolated from the last two steps' where they
                                        // change smoothly (grain pairs; fewer sweeps to the same
                                        // tolerance: docs/integrator.md)
+  bool skip_unchanged = true;  // leave out of a sweep each block of eight grain pairs whose grains'
+                               // velocities have changed by less than the tolerance since its
+                               // last visit (docs/integrator.md; false: every pair, every sweep)
   bool vector_kernel = true; // visit eight pairs at a time where the processor has AVX-512, four
                              // where it has AVX2 (the same bits as the scalar loop; off only to
                              // compare the two)
@@ -293,6 +296,9 @@ class World {
   // Usable only by the step right after.
   static constexpr std::uint64_t kNoStep = ~std::uint64_t(0);
   std::vector<float> dash_before_n_, dash_before_t_;  // a guess's memory: single precision will do
+  // IntegratorSettings::skip_unchanged: each pair's sum of its grains' Velocity::moved after its
+  // last visit in this step's sweeps (PairView::seen), sized in begin_step.
+  std::vector<double> pair_seen_;
   std::uint64_t dash_before_step_ = kNoStep;
   bool keep_dash_before_ = false;  // this step's spring pass keeps them (set by begin_step)
   bool extrapolate_now_ = false;   // ... and extrapolates from them first

@@ -6,6 +6,7 @@
 // exactly zero along them, where the sign of a zero sum depends on how it was added.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -224,6 +225,66 @@ TEST(PairKernels, EveryVectorPassGivesTheScalarBits) {
       std::size_t touching = 0;
       for (std::uint8_t a : se.pairs.active) touching += a;
       EXPECT_GT(touching, 8u);
+    }
+  }
+}
+
+// The sweeps' record of what changed (PairView::seen): after a recorded sweep each pair of the bed
+// is solved, and its grains (no grain is in two pairs) changed only by it. Then something else
+// moves one grain of each pair in `moved` (as a wall contact's visit would, adding to its
+// Velocity::moved), and a sweep that may leave blocks out visits only the blocks of kSkipBlock
+// pairs from `begin` that hold such a pair. Returns the bed's dashpot forces before that sweep.
+std::vector<double> sweep_after_moving(Bed& b, const KernelSet& kernels, std::size_t begin,
+                                       const std::vector<std::size_t>& moved, std::vector<double>& seen) {
+  const ContactLawTable t = laws();
+  const std::size_t n = b.pairs.size();
+  seen.assign(n, 0.0);
+  PairView v = PairView::of(b.pairs, b.grains, t, kDt, true);
+  kernels.spring_pairs(v, begin, n);
+  v.seen = seen.data();
+  kernels.sweep_pairs(v, begin, n);
+  for (std::size_t q : moved) {
+    Velocity& g = b.grains.vel[b.pairs.first[q]];
+    g.vx += 1e-3;
+    g.moved += 1e-3;
+  }
+  std::vector<double> before(b.pairs.dash_n.begin(), b.pairs.dash_n.end());
+  v.skip_below = 1e-6;
+  kernels.sweep_pairs(v, begin, n);
+  return before;
+}
+
+TEST(PairKernels, SweepsLeaveOutTheBlocksWhoseGrainsNoOneMoved) {
+  std::vector<VectorIsa> isas = vector_isas();
+  isas.insert(isas.begin(), VectorIsa::scalar);
+  // Pairs 2 and 21: the first block and the last, shorter one; pair 10: a middle block only.
+  for (const std::vector<std::size_t>& moved : {std::vector<std::size_t>{2, 21}, std::vector<std::size_t>{10}}) {
+    for (std::size_t begin : {std::size_t{0}, std::size_t{1}}) {
+      Bed reference = make_bed();
+      std::vector<double> reference_seen;
+      sweep_after_moving(reference, kernel_set(VectorIsa::scalar), begin, moved, reference_seen);
+      for (VectorIsa isa : isas) {
+        SCOPED_TRACE(std::string(name_of(isa)) + " from pair " + std::to_string(begin) + ", " +
+                     std::to_string(moved.size()) + " pairs moved");
+        Bed b = make_bed();
+        std::vector<double> seen;
+        const std::vector<double> before = sweep_after_moving(b, kernel_set(isa), begin, moved, seen);
+        for (std::size_t k = begin; k < b.pairs.size(); ++k) {
+          if (!b.pairs.active[k]) continue;
+          const std::size_t block = (k - begin) / kSkipBlock;
+          const bool visited = std::any_of(moved.begin(), moved.end(),
+                                           [&](std::size_t q) { return (q - begin) / kSkipBlock == block; });
+          const bool changed = b.pairs.dash_n[k] != before[k];
+          if (std::find(moved.begin(), moved.end(), k) != moved.end()) {
+            EXPECT_TRUE(changed) << "pair " << k;
+          }
+          if (!visited) {
+            EXPECT_FALSE(changed) << "pair " << k << " was visited";
+          }
+        }
+        expect_same_bed(reference, b);
+        EXPECT_TRUE(seen == reference_seen);
+      }
     }
   }
 }

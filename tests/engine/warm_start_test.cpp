@@ -6,57 +6,17 @@
 // guess; so each step is solved both ways from the one state.)
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <string>
 
-#include "engine/world_state.hpp"
-#include "paper_constants.hpp"
-#include "scene/generators.hpp"
+#include "sheared_bed.hpp"
 
 namespace shearbox::test {
 namespace {
 
-constexpr double kWidth = 0.02, kHeight = 0.04;  // m
-constexpr double kTolerance = 1e-6;              // m/s, the paper run's
-
-// 400 grains placed at random in a 20 mm box at the paper's step and constants; the floor reaches
-// past both side walls, so that it can move under them.
-World bed() {
-  Walls walls{Wall{.name = "floor", .a = {-kWidth, 0}, .b = {2 * kWidth, 0}, .material = 1},
-              Wall{.name = "left", .a = {0, 0}, .b = {0, kHeight}, .material = 1},
-              Wall{.name = "right", .a = {kWidth, 0}, .b = {kWidth, kHeight}, .material = 1}};
-  Grains g;
-  Random rng(3);
-  EXPECT_EQ(add_random_grains(g, walls, {0, 0, kWidth, kHeight}, 400, {kRadius, 0.0}, kDensity, 0, rng), 400u);
-  WorldSettings s = settings(1e-4, {0.0, -9.81});
-  s.integrator.tolerance = kTolerance;
-  s.integrator.max_sweeps = 50;
-  return World(std::move(g), std::move(walls), paper_laws(), s);
-}
-
-// The bed settled for 0.3 s, then sheared by the floor moving at 1 mm/s for 0.02 s.
-World sheared_bed() {
-  World w = bed();
-  w.run(3000);
-  w.walls()[0].velocity = {1e-3, 0.0};
-  w.run(200);
-  EXPECT_EQ(w.solver_stats().unconverged_steps, 0u);
-  return w;
-}
-
 // A copy of `w` whose next step starts from the last step's dashpot forces, not extrapolated.
 World plain_copy(const World& w) {
-  ByteWriter state;
-  save_world_state(state, w);
-  World copy = bed();
-  ByteReader in(state.data());
-  load_world_state(in, copy);
-  IntegratorSettings plain = copy.settings().integrator;
-  plain.extrapolate_warm_start = false;
-  copy.set_integrator(plain);
-  return copy;
+  return copy_with(w, [](IntegratorSettings& s) { s.extrapolate_warm_start = false; });
 }
 
 TEST(ExtrapolatedWarmStart, FewerSweepsFromTheSameStates) {
@@ -86,14 +46,9 @@ TEST(ExtrapolatedWarmStart, SolvesTheStepThePlainWarmStartSolves) {
   World p = plain_copy(w);
   w.step();
   p.step();
-  double largest = 0.0;
-  for (std::size_t i = 0; i < p.grains().size(); ++i) {
-    const Velocity& a = w.grains().vel[i];
-    const Velocity& b = p.grains().vel[i];
-    largest = std::max({largest, std::abs(a.vx - b.vx), std::abs(a.vy - b.vy), kRadius * std::abs(a.w - b.w)});
-  }
+  const double largest = largest_velocity_difference(w, p);
   EXPECT_GT(largest, 0.0) << "the extrapolated guess changed nothing";
-  EXPECT_LT(largest, 10.0 * kTolerance);
+  EXPECT_LT(largest, 10.0 * kShearedTolerance);
 }
 
 }  // namespace
