@@ -1,9 +1,11 @@
 #pragma once
 // Grains as structure-of-arrays. Hot solver state (velocity) is packed per grain because every
-// contact update reads and writes the three components of both of its grains together.
+// contact update reads and writes the components of both of its grains together.
 #include <cstdint>
 #include <numbers>
 #include <vector>
+
+#include "engine/cache_line.hpp"
 
 namespace shearbox {
 
@@ -17,6 +19,10 @@ struct Velocity {
   // spin at no extra access; nothing else reads it.
   double moved = 0.0;
 };
+// 32 bytes in arrays that start on a cache line (Velocities), so that no record straddles two
+// lines: from malloc's 16-byte alignment every other one would.
+static_assert(sizeof(Velocity) == 32);
+using Velocities = LineAlignedVector<Velocity>;
 
 struct InverseMass {
   double mass = 0.0;     // 1/kg
@@ -36,7 +42,7 @@ inline double disk_inertia(double mass, double radius) { return 0.5 * mass * rad
 
 struct Grains {
   std::vector<Position> pos;        // centre
-  std::vector<Velocity> vel;        // translation and spin
+  Velocities vel;                  // translation and spin
   std::vector<double> angle;        // rad, integrated spin (for output only)
   std::vector<double> radius;       // m
   std::vector<InverseMass> inverse;  // 1/m and 1/I, side by side: every contact visit reads both

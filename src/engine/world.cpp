@@ -237,7 +237,7 @@ void World::rebuild_lists() {
   // rebuild's own peak.
   std::vector<float>().swap(dash_before_n_);
   std::vector<float>().swap(dash_before_t_);
-  std::vector<Velocity>().swap(vel_before_);
+  Velocities().swap(vel_before_);
   std::vector<double>().swap(pair_seen_);
   dash_before_step_ = kNoStep;
   const bool reordered =

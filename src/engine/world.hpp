@@ -285,11 +285,11 @@ class World {
   double list_cpu_started_ = 0.0;  // the program's processor time then, s
   std::uint64_t list_first_step_ = 0;
   double rebuild_seconds_ = 0.0;
-  std::vector<Velocity> vel_old_;  // v_n, for energy bookkeeping over the step
+  Velocities vel_old_;  // v_n, for energy bookkeeping over the step
   // The implicit scheme's v_(n-1) while step n-1's finish is pending: its spring pass finishes
   // each pair first, which needs the starting velocities of the step it finishes (the explicit
   // pass keeps each pair's instead). Swapped with vel_old_, never copied.
-  std::vector<Velocity> vel_before_;
+  Velocities vel_before_;
   // The extrapolated warm start (IntegratorSettings::extrapolate_warm_start): each pair's dashpot
   // forces as the step before the last left them, kept by the spring pass of step
   // dash_before_step_ (kNoStep when none has kept them on this list: a rebuild gives them back).

@@ -17,7 +17,7 @@ namespace {
 
 struct Bed {
   std::vector<Position> pos, ref;
-  std::vector<Velocity> vel, vel_old;
+  Velocities vel, vel_old;
   std::vector<double> angle;
 };
 
@@ -35,8 +35,8 @@ Bed random_bed(std::size_t n, unsigned seed) {
   return b;
 }
 
-template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+template <class T, class Allocator>
+bool same_bytes(const std::vector<T, Allocator>& a, const std::vector<T, Allocator>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 

@@ -66,14 +66,14 @@ enum class Contact { explicit_pass, spring_pass };
 // The bed's velocities at the start of the pass before the last, which the fused spring pass
 // finishes, and the dashpot forces the last one kept for the warm start.
 struct Before {
-  std::vector<Velocity> vel;
+  Velocities vel;
   std::vector<float> dash_n, dash_t;
 };
 
 // One contact pass over every pair of `b`, the impulses added at once or logged and added after.
 void contact_pass(Bed& b, const ContactLawTable& t, Contact contact, Pass pass, const KernelSet& kernels, bool logged,
                   Before& before) {
-  const std::vector<Velocity> start = b.grains.vel;
+  const Velocities start = b.grains.vel;
   const bool spring = contact == Contact::spring_pass;
   PairView view = PairView::of(b.pairs, b.grains, t, kDt, spring, start.data());
   const std::size_t n = b.pairs.size();
@@ -173,13 +173,13 @@ PassResults both_schemes(Bed& implicit_bed, Bed& explicit_bed, const KernelSet& 
   const ContactLawTable t = laws();
   PassResults r{};
   const std::size_t n = implicit_bed.pairs.size();
-  std::vector<Velocity> start = implicit_bed.grains.vel;
+  Velocities start = implicit_bed.grains.vel;
   PairView v = PairView::of(implicit_bed.pairs, implicit_bed.grains, t, kDt, true);
   kernels.spring_pairs(v, begin, n);
   for (int k = 0; k < 3; ++k) r.largest[k] = kernels.sweep_pairs(v, begin, n);
   r.before_n.assign(n, 0.5f), r.before_t.assign(n, -0.25f);
   for (int step = 1; step < 3; ++step) {
-    const std::vector<Velocity> step_start = implicit_bed.grains.vel;
+    const Velocities step_start = implicit_bed.grains.vel;
     PairView fused = PairView::of(implicit_bed.pairs, implicit_bed.grains, t, kDt, true, step_start.data());
     fused.vel_before = start.data();
     fused.before_n = r.before_n.data(), fused.before_t = r.before_t.data();
@@ -190,7 +190,7 @@ PassResults both_schemes(Bed& implicit_bed, Bed& explicit_bed, const KernelSet& 
   }
   kernels.finish_pairs(v, begin, n, r.implicit_sums, implicit_bed.grains.vel.data(), start.data());
   for (int step = 0; step < 3; ++step) {
-    const std::vector<Velocity> step_start = explicit_bed.grains.vel;
+    const Velocities step_start = explicit_bed.grains.vel;
     PairView e = PairView::of(explicit_bed.pairs, explicit_bed.grains, t, kDt, false, step_start.data());
     if (step == 0) {
       kernels.explicit_pairs(e, begin, n);
