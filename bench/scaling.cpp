@@ -6,7 +6,7 @@
 // Run one N per process, so that the peak resident memory is that of that bed alone:
 //   build/release/bench/scaling N [steps=200] [warmup=100] [implicit|explicit]
 // prints one line: grains, steps, seconds, particle-steps/s, ns per grain-step, peak bytes per
-// grain, sweeps per step, candidates per grain, threads. bench/scaling.sh runs the table.
+// grain, sweeps per step, candidates per grain, rebuilds and their seconds, threads. bench/scaling.sh runs the table.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   World w = bench::lattice_bed(n, s);
   w.run(warmup);
   const std::uint64_t sweeps0 = w.solver_stats().sweeps, rebuilds0 = w.neighbor_list().rebuilds();
+  const double rebuild_seconds0 = w.rebuild_seconds();
   const auto start = std::chrono::steady_clock::now();
   w.run(steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -51,12 +52,13 @@ int main(int argc, char** argv) {
   const double peak_bytes = double(usage.ru_maxrss) * 1024.0;
   const double grain_steps = double(n) * double(steps);
   std::printf("grains=%zu steps=%llu seconds=%.3f particle_steps_per_s=%.4g ns_per_grain_step=%.1f "
-              "peak_bytes_per_grain=%.0f sweeps_per_step=%.2f candidates_per_grain=%.2f rebuilds=%llu threads=%d scheme=%s "
+              "peak_bytes_per_grain=%.0f sweeps_per_step=%.2f candidates_per_grain=%.2f rebuilds=%llu rebuild_seconds=%.3f threads=%d scheme=%s "
               "dt=%g\n",
               n, static_cast<unsigned long long>(steps), seconds, grain_steps / seconds, 1e9 * seconds / grain_steps,
               peak_bytes / double(n), double(w.solver_stats().sweeps - sweeps0) / double(steps),
               double(w.pairs().size() + w.wall_contacts().size()) / double(n),
-              static_cast<unsigned long long>(w.neighbor_list().rebuilds() - rebuilds0), omp_get_max_threads(), scheme.c_str(),
+              static_cast<unsigned long long>(w.neighbor_list().rebuilds() - rebuilds0), w.rebuild_seconds() - rebuild_seconds0,
+              omp_get_max_threads(), scheme.c_str(),
               w.dt());
   return 0;
 }

@@ -59,11 +59,17 @@ class ByteReader {
   }
   template <class T>
   std::vector<T> get_vector() {
+    std::vector<T> v;
+    get_vector(v);
+    return v;
+  }
+  // Into a vector of any allocator, replacing what it held.
+  template <class T, class Allocator>
+  void get_vector(std::vector<T, Allocator>& v) {
     const auto n = std::size_t(get<std::uint64_t>());
     if (n > (data_.size() - at_)) throw std::runtime_error("checkpoint payload ends early (a vector's length is too large)");
-    std::vector<T> v(n);
+    v.resize(n);
     for (T& x : v) x = get<T>();
-    return v;
   }
   bool done() const { return at_ == data_.size(); }
 

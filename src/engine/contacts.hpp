@@ -99,9 +99,9 @@ struct ContactSet {
 // among threads, without changing a bit of the result.
 struct Colouring {
   static constexpr std::size_t kGroups = 3;  // region 0, region 1, joining both
-  std::vector<std::uint32_t> pair_offsets;  // colour c holds pairs [pair_offsets[c], pair_offsets[c+1])
-  std::vector<std::uint32_t> wall_offsets;  // and wall_order[wall_offsets[c]..[c+1])
-  std::vector<std::uint32_t> wall_order;
+  LineAlignedVector<std::uint32_t> pair_offsets;  // colour c holds pairs [pair_offsets[c], pair_offsets[c+1])
+  LineAlignedVector<std::uint32_t> wall_offsets;  // and wall_order[wall_offsets[c]..[c+1])
+  LineAlignedVector<std::uint32_t> wall_order;
   std::uint32_t group_begin[kGroups + 1] = {0, 0, 0, 0};  // group g holds colours [group_begin[g], [g+1])
   std::uint32_t split = 0;  // region 0 is the grains [0, split), region 1 [split, n)
   std::size_t colours() const { return pair_offsets.empty() ? 0 : pair_offsets.size() - 1; }

@@ -4,7 +4,7 @@
 
 namespace shearbox {
 
-void Grains::permute(const std::vector<std::uint32_t>& order) {
+void Grains::permute(const LineAlignedVector<std::uint32_t>& order) {
   permute_by(pos, order);
   permute_by(vel, order);
   permute_by(angle, order);

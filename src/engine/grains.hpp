@@ -41,13 +41,13 @@ inline double disk_mass(double density, double radius) {
 inline double disk_inertia(double mass, double radius) { return 0.5 * mass * radius * radius; }
 
 struct Grains {
-  std::vector<Position> pos;        // centre
+  LineAlignedVector<Position> pos;  // centre
   Velocities vel;                  // translation and spin
-  std::vector<double> angle;        // rad, integrated spin (for output only)
-  std::vector<double> radius;       // m
-  std::vector<InverseMass> inverse;  // 1/m and 1/I, side by side: every contact visit reads both
-  std::vector<std::uint32_t> material;
-  std::vector<std::uint32_t> id;    // stable identity: index in the scene as given
+  LineAlignedVector<double> angle;  // rad, integrated spin (for output only)
+  LineAlignedVector<double> radius; // m
+  LineAlignedVector<InverseMass> inverse;  // 1/m and 1/I, side by side: every contact visit reads both
+  LineAlignedVector<std::uint32_t> material;
+  LineAlignedVector<std::uint32_t> id;    // stable identity: index in the scene as given
   std::vector<std::int32_t> tag;    // free label kept with the grain (e.g. initial layer)
 
   std::size_t size() const { return pos.size(); }
@@ -72,7 +72,7 @@ struct Grains {
   }
 
   // Reorders every array by `order` (new index k takes old index order[k]).
-  void permute(const std::vector<std::uint32_t>& order);
+  void permute(const LineAlignedVector<std::uint32_t>& order);
 };
 
 }  // namespace shearbox

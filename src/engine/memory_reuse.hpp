@@ -8,7 +8,9 @@
 // (docs/performance.md, item 47). glibc raises that limit by itself once it has freed a block it
 // had mapped on its own: for a bed of a million grains its limits end near the size of the
 // biggest arrays, which serves as well, and fixing them there raised the peak memory from 523 to
-// 559 bytes a grain. So only beds below kReuseBelowGrains get fixed limits.
+// 559 bytes a grain. So only beds below kReuseBelowGrains get fixed limits. The engine's arrays
+// of 2 MiB or more do not come from this allocator at all (huge_pages.hpp), so it serves the
+// smaller ones.
 //
 // Process-wide, so it is the application's call (the scenarios' make_world, the benchmarks), not
 // the engine's. It leaves the allocator alone when GLIBC_TUNABLES sets any of its values.

@@ -23,11 +23,11 @@ constexpr std::size_t kTileCells = 128;
 struct Grid {
   double x0 = 0.0, y0 = 0.0, cell = 1.0;
   std::size_t nx = 1, ny = 1;
-  std::vector<std::uint32_t> start;  // CSR over cells
-  std::vector<std::uint32_t> items;  // grain indices, cell by cell, ascending within a cell
-  std::vector<std::uint32_t> cell_of;
+  LineAlignedVector<std::uint32_t> start;  // CSR over cells
+  LineAlignedVector<std::uint32_t> items;  // grain indices, cell by cell, ascending within a cell
+  LineAlignedVector<std::uint32_t> cell_of;
   // The items' centres and radii, in item order and padded for a vector loop (partner_search.hpp).
-  std::vector<double> item_x, item_y, item_radius;
+  LineAlignedVector<double> item_x, item_y, item_radius;
 
   GridItems item_view() const { return {items.data(), item_x.data(), item_y.data(), item_radius.data()}; }
 
@@ -42,8 +42,8 @@ struct Grid {
     return static_cast<std::uint32_t>((cy / kTileCells) * tiles_x() + cx / kTileCells);
   }
   // The grains tile by tile (tiles row by row), within a tile cell row by cell row.
-  std::vector<std::uint32_t> tile_order() const {
-    std::vector<std::uint32_t> order;
+  LineAlignedVector<std::uint32_t> tile_order() const {
+    LineAlignedVector<std::uint32_t> order;
     order.reserve(items.size());
     for (std::size_t ty = 0; ty < ny; ty += kTileCells)
       for (std::size_t tx = 0; tx < nx; tx += kTileCells)
@@ -85,10 +85,10 @@ Grid build_grid(const Grains& g, double cell) {
   }
   std::partial_sum(grid.start.begin(), grid.start.end(), grid.start.begin());
   grid.items.resize(n);
-  std::vector<std::uint32_t> fill(grid.start.begin(), grid.start.end() - 1);
+  LineAlignedVector<std::uint32_t> fill(grid.start.begin(), grid.start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) grid.items[fill[grid.cell_of[i]]++] = static_cast<std::uint32_t>(i);
   grid.items.resize(n + kPartnerSearchPadding, 0);  // the padding is in no cell
-  for (std::vector<double>* v : {&grid.item_x, &grid.item_y, &grid.item_radius}) v->assign(n + kPartnerSearchPadding, 0.0);
+  for (LineAlignedVector<double>* v : {&grid.item_x, &grid.item_y, &grid.item_radius}) v->assign(n + kPartnerSearchPadding, 0.0);
   for (std::size_t s = 0; s < n; ++s) {
     const std::uint32_t i = grid.items[s];
     grid.item_x[s] = g.pos[i].x;
@@ -107,11 +107,11 @@ struct History {
   double xi, dash_n, dash_t;
 };
 struct HistoryIndex {
-  std::vector<std::uint32_t> start;  // first index i holds items[start[i]..start[i+1])
-  std::vector<History> items;
+  LineAlignedVector<std::uint32_t> start;  // first index i holds items[start[i]..start[i+1])
+  LineAlignedVector<History> items;
 };
 
-HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const std::vector<std::uint32_t>* new_index,
+HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const LineAlignedVector<std::uint32_t>* new_index,
                              bool second_is_grain) {
   auto keyed = [&](std::size_t k) {
     std::uint32_t a = set.first[k], b = set.second[k];
@@ -127,8 +127,8 @@ HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const st
   // part of each group, the first half's part first. So a group is in list order, on one thread
   // or two. The counts become each half's fill positions.
   const std::size_t m = set.size(), half = m / 2;
-  std::vector<std::uint32_t> lower(grains, 0), upper(grains, 0);
-  auto count = [&](std::size_t from, std::size_t to, std::vector<std::uint32_t>& counts) {
+  LineAlignedVector<std::uint32_t> lower(grains, 0), upper(grains, 0);
+  auto count = [&](std::size_t from, std::size_t to, LineAlignedVector<std::uint32_t>& counts) {
     for (std::size_t k = from; k < to; ++k)
       if (carries(k)) ++counts[keyed(k).first];
   };
@@ -143,7 +143,7 @@ HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const st
     h.start[i + 1] = h.start[i] + in_lower + in_upper;
   }
   h.items.resize(h.start.back());
-  auto fill = [&](std::size_t from, std::size_t to, std::vector<std::uint32_t>& at) {
+  auto fill = [&](std::size_t from, std::size_t to, LineAlignedVector<std::uint32_t>& at) {
     for (std::size_t k = from; k < to; ++k) {
       if (!carries(k)) continue;
       const auto [a, b] = keyed(k);
@@ -155,7 +155,7 @@ HistoryIndex collect_history(const ContactSet& set, std::size_t grains, const st
 }
 
 // Also tells, candidate by candidate, which were touching at the last step.
-void apply_history(ContactSet& set, const HistoryIndex& h, std::vector<std::uint8_t>& touching) {
+void apply_history(ContactSet& set, const HistoryIndex& h, LineAlignedVector<std::uint8_t>& touching) {
   touching.assign(set.size(), 0);
   parallel_for(set.size(), [&](std::size_t k) {
     const std::uint32_t i = set.first[k], j = set.second[k];
@@ -192,7 +192,7 @@ void build_identities(ContactSet& set, std::size_t n, Partners&& partners) {
   constexpr std::size_t kBlock = 256;
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   struct Found {
-    std::vector<std::uint32_t> second;
+    LineAlignedVector<std::uint32_t> second;
     std::uint32_t count[kBlock];  // partners of each of the block's grains
   };
   std::vector<Found> found(blocks);
@@ -242,7 +242,7 @@ void zero_step_arrays(ContactSet& set) {
 
 // The history arrays sized as the identities, zero but for the candidates that persist;
 // `touching` tells which of them were in contact at the last step.
-void start_history(ContactSet& set, const HistoryIndex& history, std::vector<std::uint8_t>& touching) {
+void start_history(ContactSet& set, const HistoryIndex& history, LineAlignedVector<std::uint8_t>& touching) {
   const std::size_t n = set.first.size();
   set.for_each_history_array([n](auto& v) { v.assign(n, {}); });
   apply_history(set, history, touching);
@@ -311,9 +311,9 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   Grid grid = build_grid(grains, 2.0 * r_max + skin);
 
   // Spatial reordering: grains sorted by cell, so that a cell's grains are neighbours in memory.
-  std::vector<std::uint32_t> new_index;
+  LineAlignedVector<std::uint32_t> new_index;
   if (settings_.sort_every > 0 && rebuilds_ % std::uint64_t(settings_.sort_every) == 0 && n > 0) {
-    const std::vector<std::uint32_t> order = grid.tile_order();  // old index of new index k
+    const LineAlignedVector<std::uint32_t> order = grid.tile_order();  // old index of new index k
     grains.permute(order);
     new_index.resize(n);
     for (std::size_t k = 0; k < n; ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
@@ -322,7 +322,7 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   }
   // The old lists' per-step arrays are given back before their history is taken, the rest once
   // it is: only the history lives beside the new lists while they are searched.
-  const std::vector<std::uint32_t>* remap = found.reordered ? &new_index : nullptr;
+  const LineAlignedVector<std::uint32_t>* remap = found.reordered ? &new_index : nullptr;
   auto release = [](auto& v) {
     v.clear();
     v.shrink_to_fit();
@@ -341,7 +341,7 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   // Grain pairs: each grain lists its partners of higher index, ascending.
   const PartnerSearch partners_in_runs = partner_search(isa);
   const GridItems items = grid.item_view();
-  auto pairs_of = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+  auto pairs_of = [&](std::size_t i, LineAlignedVector<std::uint32_t>& out) {
     const std::size_t c = grid.cell_of[i];
     const std::size_t cx = c % grid.nx, cy = c / grid.nx;
     const std::size_t x0 = cx > 0 ? cx - 1 : 0, x1 = std::min(cx + 1, grid.nx - 1);
@@ -361,7 +361,7 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   build_identities(pairs, n, pairs_of);
   // Given back at once: held to the end of the search, they raised the peak at a million grains
   // from 517 to 549 bytes a grain.
-  for (std::vector<double>* v : {&grid.item_x, &grid.item_y, &grid.item_radius}) std::vector<double>().swap(*v);
+  for (LineAlignedVector<double>* v : {&grid.item_x, &grid.item_y, &grid.item_radius}) LineAlignedVector<double>().swap(*v);
 
   // Grain-wall candidates: every grain against every wall (walls are few), the segment's distance
   // computed only inside its bounding box grown by the largest reach.
@@ -375,7 +375,7 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
     boxes[w] = {std::min(wall.a.x, wall.b.x) - grow, std::min(wall.a.y, wall.b.y) - grow,
                 std::max(wall.a.x, wall.b.x) + grow, std::max(wall.a.y, wall.b.y) + grow};
   }
-  auto walls_of = [&](std::size_t i, std::vector<std::uint32_t>& out) {
+  auto walls_of = [&](std::size_t i, LineAlignedVector<std::uint32_t>& out) {
     const Vec2 p{grains.pos[i].x, grains.pos[i].y};
     const double reach = grains.radius[i] + skin;
     for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -397,9 +397,9 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   return found;
 }
 
-std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const std::vector<std::uint8_t>& pairs_touching,
-                             const ContactSet& walls, const std::vector<std::uint8_t>& walls_touching) {
-  std::vector<std::uint64_t> work(n + 1, 0);  // work[i + 1]: grain i's, then summed up to i
+std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const LineAlignedVector<std::uint8_t>& pairs_touching,
+                             const ContactSet& walls, const LineAlignedVector<std::uint8_t>& walls_touching) {
+  LineAlignedVector<std::uint64_t> work(n + 1, 0);  // work[i + 1]: grain i's, then summed up to i
   for (std::size_t k = 0; k < pairs.size(); ++k) work[pairs.first[k] + 1] += 1 + 2 * std::uint64_t(pairs_touching[k]);
   for (std::size_t k = 0; k < walls.size(); ++k) work[walls.first[k] + 1] += 1 + 2 * std::uint64_t(walls_touching[k]);
   std::partial_sum(work.begin(), work.end(), work.begin());
@@ -410,8 +410,8 @@ std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const std::
 }
 
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
-                     Colouring& colouring, const std::vector<std::uint8_t>* lead,
-                     const std::vector<std::uint32_t>* tiles) {
+                     Colouring& colouring, const LineAlignedVector<std::uint8_t>* lead,
+                     const LineAlignedVector<std::uint32_t>* tiles) {
   const std::uint32_t split = colouring.split;
   auto region = [&](std::uint32_t i) { return i < split ? 0u : 1u; };
   std::uint32_t tile_count = 1;
@@ -433,19 +433,19 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
     return region(i) * per_region + 2 * tile(i);
   };
   // A counting sort of the candidates by key (0 .. keys - 1), list order within a key.
-  auto bucket = [](const std::vector<std::uint32_t>& key, std::uint32_t keys, std::vector<std::uint32_t>& offsets,
-                   std::vector<std::uint32_t>& order) {
+  auto bucket = [](const LineAlignedVector<std::uint32_t>& key, std::uint32_t keys, LineAlignedVector<std::uint32_t>& offsets,
+                   LineAlignedVector<std::uint32_t>& order) {
     offsets.assign(std::size_t(keys) + 1, 0);
     for (std::uint32_t c : key) ++offsets[std::size_t(c) + 1];
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     order.resize(key.size());
-    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    LineAlignedVector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
     for (std::size_t k = 0; k < key.size(); ++k) order[fill[key[k]]++] = static_cast<std::uint32_t>(k);
   };
-  std::vector<std::uint32_t> pair_key(pairs.size()), wall_key(wall_contacts.size());
+  LineAlignedVector<std::uint32_t> pair_key(pairs.size()), wall_key(wall_contacts.size());
   parallel_for(pairs.size(), [&](std::size_t k) { pair_key[k] = pair_group(k); }, kRebuildForkPairs);
   for (std::size_t k = 0; k < wall_contacts.size(); ++k) wall_key[k] = wall_group(k);
-  std::vector<std::uint32_t> pair_groups, pairs_by_group, wall_groups, walls_by_group;
+  LineAlignedVector<std::uint32_t> pair_groups, pairs_by_group, wall_groups, walls_by_group;
   bucket(pair_key, groups, pair_groups, pairs_by_group);
   bucket(wall_key, groups, wall_groups, walls_by_group);
 
@@ -453,8 +453,8 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   // two regions share no grain (nor `used` entry), so the regions are coloured at once, each
   // numbering its colours from 0, and region 1's are then moved past region 0's; the joining
   // group follows. The colours are those of a colouring of all the groups in turn.
-  std::vector<std::uint64_t> used(grain_count, 0);
-  std::vector<std::uint32_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
+  LineAlignedVector<std::uint64_t> used(grain_count, 0);
+  LineAlignedVector<std::uint32_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
   // Colours the groups [from, to), numbering from 0; returns the colours they used.
   auto colour_groups = [&](std::uint32_t from, std::uint32_t to) {
     std::uint32_t first = 0;
@@ -510,7 +510,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   // each part in list order. The order within a colour changes no velocity (no grain is twice in
   // a colour); the kernels skip eight pairs at once where none touches, so the pairs touching
   // when the list is built go first.
-  std::vector<std::uint32_t> key_offsets, pair_order;
+  LineAlignedVector<std::uint32_t> key_offsets, pair_order;
   parallel_for(pairs.size(), [&](std::size_t k) {
     pair_key[k] = 2 * pair_colour[k] + (lead && !(*lead)[k] ? 1u : 0u);
   }, kRebuildForkPairs);

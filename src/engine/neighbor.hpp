@@ -36,7 +36,7 @@ class NeighborList {
   // The same verdict from the largest squared distance, m^2, a grain has moved from its position
   // at the last build (reference_positions()), found by whoever moved the grains.
   bool stale_after(std::size_t grains, double max_grain_move2, const Walls& walls) const;
-  const std::vector<Position>& reference_positions() const { return grain_ref_; }
+  const LineAlignedVector<Position>& reference_positions() const { return grain_ref_; }
   // True when a list wider than the least skin has lasted four times the steps aimed at: the
   // grains have slowed down (a bed come to rest), and a rebuild narrows the skin.
   bool outlived(std::uint64_t step) const {
@@ -59,7 +59,7 @@ class NeighborList {
 
   // Restart support: what decides when the next rebuild and reordering happen, and their skin.
   struct State {
-    std::vector<Position> grain_ref;
+    LineAlignedVector<Position> grain_ref;
     std::vector<Vec2> wall_ref;
     std::uint64_t rebuilds = 0;
     double skin = 0.0;
@@ -82,14 +82,14 @@ class NeighborList {
   // which candidates touched at the last step, and each grain's tile.
   struct Searched {
     bool reordered = false;
-    std::vector<std::uint8_t> pairs_touching, walls_touching;
-    std::vector<std::uint32_t> tile;
+    LineAlignedVector<std::uint8_t> pairs_touching, walls_touching;
+    LineAlignedVector<std::uint32_t> tile;
   };
   Searched search(Grains& grains, const Walls& walls, ContactSet& pairs, ContactSet& wall_contacts,
                   double r_max, VectorIsa isa) const;
 
   NeighborSettings settings_;
-  std::vector<Position> grain_ref_;  // grain positions at the last build
+  LineAlignedVector<Position> grain_ref_;  // grain positions at the last build
   std::vector<Vec2> wall_ref_;       // wall displacements at the last build
   std::uint64_t rebuilds_ = 0;
   double skin_;                      // m, of the current list
@@ -103,13 +103,13 @@ class NeighborList {
 // within a colour those that `lead` marks (by list index) first. For a new list: only the pairs'
 // identities and history are reordered, the other arrays must be empty or all zero.
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
-                     Colouring& colouring, const std::vector<std::uint8_t>* lead = nullptr,
-                     const std::vector<std::uint32_t>* tiles = nullptr);
+                     Colouring& colouring, const LineAlignedVector<std::uint8_t>* lead = nullptr,
+                     const LineAlignedVector<std::uint32_t>* tiles = nullptr);
 
 // Where to split the grains [0, n) in two regions of about equal contact work: each candidate
 // counts 1 for its geometry and 2 more if it touched at the last step (the sweeps' work), on the
 // grain it is listed with (its first). Lists are grouped by first grain, ascending.
-std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const std::vector<std::uint8_t>& pairs_touching,
-                             const ContactSet& walls, const std::vector<std::uint8_t>& walls_touching);
+std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const LineAlignedVector<std::uint8_t>& pairs_touching,
+                             const ContactSet& walls, const LineAlignedVector<std::uint8_t>& walls_touching);
 
 }  // namespace shearbox

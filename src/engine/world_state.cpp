@@ -26,10 +26,7 @@ void put(ByteWriter& out, const ContactSet& s) {
   s.for_each_array([&](const auto& v) { out.put_vector(v); });
 }
 void get(ByteReader& in, ContactSet& s) {
-  s.for_each_array([&](auto& v) {
-    const auto read = in.get_vector<typename std::decay_t<decltype(v)>::value_type>();
-    v.assign(read.begin(), read.end());
-  });
+  s.for_each_array([&](auto& v) { in.get_vector(v); });
   s.for_each_array([&](const auto& v) {
     if (v.size() != s.size()) throw std::runtime_error("checkpoint: contact set arrays differ in length");
   });
@@ -52,13 +49,13 @@ void get(ByteReader& in, Grains& g) {
   g.vel.resize(n);
   for (Position& p : g.pos) p.x = in.get<double>(), p.y = in.get<double>();
   for (Velocity& v : g.vel) v.vx = in.get<double>(), v.vy = in.get<double>(), v.w = in.get<double>();
-  g.angle = in.get_vector<double>();
-  g.radius = in.get_vector<double>();
+  in.get_vector(g.angle);
+  in.get_vector(g.radius);
   g.inverse.resize(n);
   for (InverseMass& q : g.inverse) q.mass = in.get<double>(), q.inertia = in.get<double>();
-  g.material = in.get_vector<std::uint32_t>();
-  g.id = in.get_vector<std::uint32_t>();
-  g.tag = in.get_vector<std::int32_t>();
+  in.get_vector(g.material);
+  in.get_vector(g.id);
+  in.get_vector(g.tag);
   for (std::size_t m : {g.angle.size(), g.radius.size(), g.material.size(),
                         g.id.size(), g.tag.size()})
     if (m != n) throw std::runtime_error("checkpoint: grain arrays differ in length");
@@ -135,9 +132,9 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   }
   get(in, w.pairs_);
   get(in, w.wall_contacts_);
-  w.colouring_.pair_offsets = in.get_vector<std::uint32_t>();
-  w.colouring_.wall_offsets = in.get_vector<std::uint32_t>();
-  w.colouring_.wall_order = in.get_vector<std::uint32_t>();
+  in.get_vector(w.colouring_.pair_offsets);
+  in.get_vector(w.colouring_.wall_offsets);
+  in.get_vector(w.colouring_.wall_order);
   for (std::uint32_t& g : w.colouring_.group_begin) g = in.get<std::uint32_t>();
   w.colouring_.split = in.get<std::uint32_t>();
   NeighborList::State ns;

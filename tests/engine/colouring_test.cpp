@@ -79,7 +79,7 @@ TEST(Colouring, EveryCandidateOnceNoGrainTwiceInAColourRegionsApart) {
   EXPECT_EQ(c.pair_offsets.front(), 0u);
   EXPECT_EQ(c.pair_offsets.back(), pairs.size());
   EXPECT_TRUE(std::is_sorted(c.pair_offsets.begin(), c.pair_offsets.end()));
-  std::vector<std::uint32_t> order = c.wall_order, used;
+  std::vector<std::uint32_t> order(c.wall_order.begin(), c.wall_order.end()), used;
   for (std::uint32_t k = 0; k < walls.size(); ++k)
     if (walls.second[k] != kUnusedSlot) used.push_back(k);
   std::sort(order.begin(), order.end());
@@ -201,16 +201,16 @@ TEST(Colouring, SplitHalvesTheContactWork) {
   ContactSet pairs, walls;
   for (std::uint32_t i = 0; i < 10; ++i)
     for (std::uint32_t m = 0; m <= i; ++m) pairs.first.push_back(i), pairs.second.push_back(10 + m);
-  std::vector<std::uint8_t> apart(pairs.first.size(), 0), none;
+  LineAlignedVector<std::uint8_t> apart(pairs.first.size(), 0), none;
   EXPECT_EQ(balanced_split(20, pairs, apart, walls, none), 7u);
   // The last grain's ten candidates touching: works 1, ..., 9 and 30 (75); 38 needs 9 grains.
-  std::vector<std::uint8_t> last = apart;
+  LineAlignedVector<std::uint8_t> last = apart;
   for (std::size_t k = pairs.first.size() - 10; k < pairs.first.size(); ++k) last[k] = 1;
   EXPECT_EQ(balanced_split(20, pairs, last, walls, none), 9u);
   // A wall candidate counts on its grain like a pair: 12 touching wall contacts on grain 0 (36)
   // and the pairs apart (55): grain 0 holds 37, and with the next three (9 more) 46, half of 91.
   for (int m = 0; m < 12; ++m) walls.first.push_back(0), walls.second.push_back(0);
-  EXPECT_EQ(balanced_split(20, pairs, apart, walls, std::vector<std::uint8_t>(12, 1)), 4u);
+  EXPECT_EQ(balanced_split(20, pairs, apart, walls, LineAlignedVector<std::uint8_t>(12, 1)), 4u);
   // No candidates at all: the middle.
   EXPECT_EQ(balanced_split(20, ContactSet{}, none, ContactSet{}, none), 10u);
 }

@@ -203,7 +203,7 @@ TEST(Determinism, ThreadsChosenListByListGiveTheBitsOfOneThread) {
 // now and then, so that both the folded and the complete explicit steps are taken.
 struct SteppedRun {
   std::vector<double> seen;  // what after() read each step: kinetic energy, floor force, time
-  std::vector<Position> positions;
+  LineAlignedVector<Position> positions;
   EnergyLedger ledger;
   std::uint64_t rebuilds = 0;
 };
