@@ -235,10 +235,10 @@ void World::rebuild_lists() {
   // The kept dashpot forces belong to the old list, and the last step's velocities are not
   // needed until a step is pending again (on a big list, never): given back before the
   // rebuild's own peak.
-  std::vector<float>().swap(dash_before_n_);
-  std::vector<float>().swap(dash_before_t_);
+  LineAlignedVector<float>().swap(dash_before_n_);
+  LineAlignedVector<float>().swap(dash_before_t_);
   Velocities().swap(vel_before_);
-  std::vector<double>().swap(pair_seen_);
+  LineAlignedVector<double>().swap(pair_seen_);
   dash_before_step_ = kNoStep;
   const bool reordered =
       neighbors_.rebuild(grains_, walls_, pairs_, wall_contacts_, colouring_, step_count_, !force_rebuild_, kernel_isa());

@@ -295,10 +295,10 @@ class World {
   // dash_before_step_ (kNoStep when none has kept them on this list: a rebuild gives them back).
   // Usable only by the step right after.
   static constexpr std::uint64_t kNoStep = ~std::uint64_t(0);
-  std::vector<float> dash_before_n_, dash_before_t_;  // a guess's memory: single precision will do
+  LineAlignedVector<float> dash_before_n_, dash_before_t_;  // a guess's memory: single precision will do
   // IntegratorSettings::skip_unchanged: each pair's sum of its grains' Velocity::moved after its
   // last visit in this step's sweeps (PairView::seen), sized in begin_step.
-  std::vector<double> pair_seen_;
+  LineAlignedVector<double> pair_seen_;
   std::uint64_t dash_before_step_ = kNoStep;
   bool keep_dash_before_ = false;  // this step's spring pass keeps them (set by begin_step)
   bool extrapolate_now_ = false;   // ... and extrapolates from them first

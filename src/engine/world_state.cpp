@@ -161,8 +161,8 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   w.step_count_ = in.get<std::uint64_t>();
   w.force_rebuild_ = in.get_bool();
   w.moves_measured_ = false;
-  w.dash_before_n_ = in.get_vector<float>();
-  w.dash_before_t_ = in.get_vector<float>();
+  in.get_vector(w.dash_before_n_);
+  in.get_vector(w.dash_before_t_);
   w.dash_before_step_ = in.get<std::uint64_t>();
   if (w.dash_before_t_.size() != w.dash_before_n_.size() ||
       (w.dash_before_step_ != World::kNoStep && w.dash_before_n_.size() != w.pairs_.size()))
