@@ -4,8 +4,9 @@
 // A step of a million grains reads its grains' records in contact order, all over arrays of 16 to
 // 32 MB each. On 4 KiB pages that is a translation miss for nearly every grain: the processor's
 // second-level TLB maps a few thousand pages, 16 MB at most, against 400 MB of arrays. Linux
-// backs a mapping with 2 MiB pages where the program asks for them (madvise, the default of
-// /sys/kernel/mm/transparent_hugepage/enabled on Debian) and the range is aligned to them, so
+// backs a mapping with 2 MiB pages where the program asks for them (when
+// /sys/kernel/mm/transparent_hugepage/enabled says madvise, as on this project's machines; with
+// always it needs no asking) and the range is aligned to them, so
 // blocks of kHugePage or more get a mapping of their own, aligned, with that advice
 // (docs/performance.md, item 56). The same advice on blocks from malloc raised the peak at a
 // million grains from 493 to 555 bytes a grain: the heap reuses advised memory for other blocks,
