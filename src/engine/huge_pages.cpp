@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdint>
 #include <new>
 
@@ -15,6 +16,15 @@ std::size_t small_page() {
 }
 
 std::uintptr_t round_up(std::uintptr_t value, std::size_t to) { return (value + to - 1) / to * to; }
+
+std::atomic<std::size_t> bytes_in_use{0}, most_bytes{0};
+
+void count_in(std::size_t length) noexcept {
+  const std::size_t now = bytes_in_use.fetch_add(length) + length;
+  std::size_t most = most_bytes.load();
+  while (now > most && !most_bytes.compare_exchange_weak(most, now)) {
+  }
+}
 
 }  // namespace
 
@@ -32,9 +42,18 @@ void* allocate_huge_page_block(std::size_t bytes) {
 #if defined(MADV_HUGEPAGE)
   madvise(reinterpret_cast<void*>(start), length, MADV_HUGEPAGE);  // refused advice leaves small pages
 #endif
+  count_in(length);
   return reinterpret_cast<void*>(start);
 }
 
-void free_huge_page_block(void* block, std::size_t bytes) noexcept { munmap(block, round_up(bytes, small_page())); }
+void free_huge_page_block(void* block, std::size_t bytes) noexcept {
+  const std::size_t length = round_up(bytes, small_page());
+  munmap(block, length);
+  bytes_in_use.fetch_sub(length);
+}
+
+HugePageBytes huge_page_bytes() noexcept { return {bytes_in_use.load(), most_bytes.load()}; }
+
+void reset_most_huge_page_bytes() noexcept { most_bytes.store(bytes_in_use.load()); }
 
 }  // namespace shearbox

@@ -27,4 +27,12 @@ void* allocate_huge_page_block(std::size_t bytes);
 // Gives back a block from allocate_huge_page_block, with the same `bytes`.
 void free_huge_page_block(void* block, std::size_t bytes) noexcept;
 
+// The bytes in such blocks, now and at most since the last reset_most_huge_page_bytes(): most of
+// a big bed's memory, so a rebuild's peak can be told from its lists' own size (the tests).
+struct HugePageBytes {
+  std::size_t in_use = 0, most = 0;
+};
+HugePageBytes huge_page_bytes() noexcept;
+void reset_most_huge_page_bytes() noexcept;
+
 }  // namespace shearbox

@@ -308,6 +308,18 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
   const std::size_t n = grains.size();
   const double skin = skin_;
   Searched found;
+  // The old lists' per-step arrays are given back first, before the grid and the reordering's
+  // copies of the grains' arrays are made (with them still held, the grid set the peak at a
+  // million grains), the rest once their history is taken: only the history lives beside the new
+  // lists while they are searched.
+  auto release = [](auto& v) {
+    v.clear();
+    v.shrink_to_fit();
+  };
+  for (ContactSet* set : {&pairs, &wall_contacts})  // all but what the history is taken from
+    set->for_each_step_array([&](auto& v) {
+      if (static_cast<const void*>(&v) != static_cast<const void*>(&set->active)) release(v);
+    });
   Grid grid = build_grid(grains, 2.0 * r_max + skin);
 
   // Spatial reordering: grains sorted by cell, so that a cell's grains are neighbours in memory.
@@ -320,17 +332,7 @@ NeighborList::Searched NeighborList::search(Grains& grains, const Walls& walls, 
     grid = build_grid(grains, grid.cell);
     found.reordered = true;
   }
-  // The old lists' per-step arrays are given back before their history is taken, the rest once
-  // it is: only the history lives beside the new lists while they are searched.
   const LineAlignedVector<std::uint32_t>* remap = found.reordered ? &new_index : nullptr;
-  auto release = [](auto& v) {
-    v.clear();
-    v.shrink_to_fit();
-  };
-  for (ContactSet* set : {&pairs, &wall_contacts})  // all but what the history is taken from
-    set->for_each_step_array([&](auto& v) {
-      if (static_cast<const void*>(&v) != static_cast<const void*>(&set->active)) release(v);
-    });
   const HistoryIndex pair_history = collect_history(pairs, n, remap, true);
   const HistoryIndex wall_history = collect_history(wall_contacts, n, remap, false);
   for (ContactSet* set : {&pairs, &wall_contacts}) {
