@@ -2,6 +2,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/cache_line.hpp"
+
 namespace shearbox {
 
 // Reorders v by `order`: new index k takes old index order[k].
