@@ -104,6 +104,11 @@ struct Colouring {
   LineAlignedVector<std::uint32_t> wall_order;
   std::uint32_t group_begin[kGroups + 1] = {0, 0, 0, 0};  // group g holds colours [group_begin[g], [g+1])
   std::uint32_t split = 0;  // region 0 is the grains [0, split), region 1 [split, n)
+  // Region r's tiles (NeighborList), for the sweeps: tile b holds the colours [tile_starts[r][b],
+  // [b+1]), its own pairs and those joining it to the tiles before it; the last entry is
+  // group_begin[r + 1]. Tiles without a colour are left out, and a thin tile is joined to its
+  // neighbour, so a bed of one tile has two entries a region.
+  std::vector<std::uint32_t> tile_starts[2];
   std::size_t colours() const { return pair_offsets.empty() ? 0 : pair_offsets.size() - 1; }
 };
 

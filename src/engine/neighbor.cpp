@@ -411,6 +411,29 @@ std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const LineA
   return std::uint32_t(std::min<std::ptrdiff_t>(at - work.begin(), std::ptrdiff_t(n)));
 }
 
+namespace {
+
+// A region's tiles, made of runs of whole tiles that each hold at least half as many pairs as its
+// fullest tile. A thin tile (the last of a row of tiles, or one the regions' split cuts) is
+// strongly coupled to its neighbour: swept on its own it converges with it only a sweep at a
+// time (IntegratorSettings::sweep_by_tile; a 300 000-grain bed's last tile of 1 424 pairs beside
+// one of 34 176 took 5.4 sweeps a step, against 2.1 at a million grains).
+void join_thin_tiles(std::vector<std::uint32_t>& starts, const LineAlignedVector<std::uint32_t>& pair_offsets) {
+  if (starts.size() < 3) return;
+  auto pairs = [&](std::uint32_t from, std::uint32_t to) { return pair_offsets[to] - pair_offsets[from]; };
+  std::uint32_t fullest = 0;
+  for (std::size_t b = 0; b + 1 < starts.size(); ++b) fullest = std::max(fullest, pairs(starts[b], starts[b + 1]));
+  std::vector<std::uint32_t> joined{starts.front()};
+  for (std::size_t b = 1; b + 1 < starts.size(); ++b)
+    if (2 * pairs(joined.back(), starts[b]) >= fullest) joined.push_back(starts[b]);
+  // A thin last run joins the one before.
+  if (joined.size() > 1 && 2 * pairs(joined.back(), starts.back()) < fullest) joined.pop_back();
+  joined.push_back(starts.back());
+  starts = std::move(joined);
+}
+
+}  // namespace
+
 void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSet& wall_contacts,
                      Colouring& colouring, const LineAlignedVector<std::uint8_t>* lead,
                      const LineAlignedVector<std::uint32_t>* tiles) {
@@ -457,10 +480,16 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   // group follows. The colours are those of a colouring of all the groups in turn.
   LineAlignedVector<std::uint64_t> used(grain_count, 0);
   LineAlignedVector<std::uint32_t> pair_colour(pairs.size()), wall_colour(wall_contacts.size());
-  // Colours the groups [from, to), numbering from 0; returns the colours they used.
-  auto colour_groups = [&](std::uint32_t from, std::uint32_t to) {
+  // Colours the groups [from, to), numbering from 0; returns the colours they used. With `tiles`
+  // set, adds the colour at which each tile (two groups: its own pairs, those joining it to the
+  // tiles before) starts, and at the end the colours used.
+  auto colour_groups = [&](std::uint32_t from, std::uint32_t to, std::vector<std::uint32_t>* tile_starts) {
     std::uint32_t first = 0;
+    auto mark_tile = [&] {
+      if (tile_starts && (tile_starts->empty() || tile_starts->back() < first)) tile_starts->push_back(first);
+    };
     for (std::uint32_t group = from; group < to; ++group) {
+      if ((group - from) % 2 == 0) mark_tile();
       std::uint32_t colours = 0;
       auto pick = [&](std::uint64_t mask) -> std::uint32_t {
         if (~mask == 0) throw std::runtime_error("neighbour list: a grain has more than 64 candidate contacts; "
@@ -489,6 +518,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
         used[wall_contacts.first[walls_by_group[m]]] = 0;
       first += colours;
     }
+    mark_tile();
     return first;
   };
   // Moves the colours of the groups [from, to) up by `by`.
@@ -497,15 +527,17 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
     for (std::uint32_t m = wall_groups[from]; m < wall_groups[to]; ++m) wall_colour[walls_by_group[m]] += by;
   };
   std::uint32_t region_colours[2] = {0, 0};
+  for (std::vector<std::uint32_t>& starts : colouring.tile_starts) starts.clear();
   run_both(pairs.size() >= kRebuildForkPairs,
-           [&] { region_colours[0] = colour_groups(0, per_region); },
-           [&] { region_colours[1] = colour_groups(per_region, joining); });
-  const std::uint32_t joining_colours = colour_groups(joining, groups);
+           [&] { region_colours[0] = colour_groups(0, per_region, &colouring.tile_starts[0]); },
+           [&] { region_colours[1] = colour_groups(per_region, joining, &colouring.tile_starts[1]); });
+  const std::uint32_t joining_colours = colour_groups(joining, groups, nullptr);
   colouring.group_begin[0] = 0;
   colouring.group_begin[1] = region_colours[0];
   colouring.group_begin[2] = region_colours[0] + region_colours[1];
   colouring.group_begin[3] = colouring.group_begin[2] + joining_colours;
   shift_groups(per_region, joining, colouring.group_begin[1]);
+  for (std::uint32_t& c : colouring.tile_starts[1]) c += colouring.group_begin[1];
   shift_groups(joining, groups, colouring.group_begin[2]);
   const std::uint32_t first = colouring.group_begin[Colouring::kGroups];
   // Stored colour by colour; within a colour the pairs that `lead` marks first, then the others,
@@ -519,6 +551,7 @@ void colour_contacts(std::size_t grain_count, ContactSet& pairs, const ContactSe
   bucket(pair_key, 2 * first, key_offsets, pair_order);
   colouring.pair_offsets.resize(std::size_t(first) + 1);
   for (std::size_t c = 0; c <= first; ++c) colouring.pair_offsets[c] = key_offsets[2 * c];
+  for (std::vector<std::uint32_t>& starts : colouring.tile_starts) join_thin_tiles(starts, colouring.pair_offsets);
   // A new list holds only its identities and history (NeighborList::rebuild): only those move.
   // On this thread only: arrays the other thread allocated come from its own malloc arena, and
   // moving half of them there made the million-grain bed's explicit steps 46 % dearer (37.5

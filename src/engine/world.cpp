@@ -113,21 +113,26 @@ __attribute__((always_inline)) inline void World::prefetch_joining_grains(int re
 // (docs/performance.md, item 51).
 template <class PairRun, class WallVisit>
 double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team) {
+  return groups_in_order([&](std::size_t g) { return in_group_order(pair_run, wall_visit, g); }, team);
+}
+
+// in_colour_order() with each group visited by group_visit(g).
+template <class GroupVisit>
+double World::groups_in_order(GroupVisit&& group_visit, bool team) {
   double largest = 0.0;
   if (!team) {
-    for (std::size_t g = 0; g < Colouring::kGroups; ++g)
-      largest = std::max(largest, in_group_order(pair_run, wall_visit, g));
+    for (std::size_t g = 0; g < Colouring::kGroups; ++g) largest = std::max(largest, group_visit(g));
     return largest;
   }
   const int t = omp_get_thread_num();
   // Region 0's grains that the joining pairs share were written last by the other thread (in
   // the last sweep's joining group, and now in this one's): asked for at once.
   if (t == 0) prefetch_joining_grains(0);
-  if (t < 2) largest = in_group_order(pair_run, wall_visit, std::size_t(t));
+  if (t < 2) largest = group_visit(std::size_t(t));
   team_barrier_.wait(t);
   if (t == joining_thread_) {  // 1 here
     prefetch_joining_grains(0);
-    largest = std::max(largest, in_group_order(pair_run, wall_visit, 2));
+    largest = std::max(largest, group_visit(2));
   }
   return largest;
 }
@@ -135,8 +140,15 @@ double World::in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool t
 // One group of in_colour_order().
 template <class PairRun, class WallVisit>
 double World::in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::size_t group) {
+  return in_colours(pair_run, wall_visit, colouring_.group_begin[group], colouring_.group_begin[group + 1], group);
+}
+
+// The colours [from, to) of `group`, in order.
+template <class PairRun, class WallVisit>
+double World::in_colours(PairRun&& pair_run, WallVisit&& wall_visit, std::uint32_t from, std::uint32_t to,
+                         std::size_t group) {
   double largest = 0.0;
-  for (std::uint32_t c = colouring_.group_begin[group]; c < colouring_.group_begin[group + 1]; ++c) {
+  for (std::uint32_t c = from; c < to; ++c) {
     largest = std::max(largest, pair_run(colouring_.pair_offsets[c], colouring_.pair_offsets[c + 1], group));
     for (std::uint32_t m = colouring_.wall_offsets[c]; m < colouring_.wall_offsets[c + 1]; ++m)
       largest = std::max(largest, wall_visit(colouring_.wall_order[m]));
@@ -712,6 +724,9 @@ void World::solve_dashpots_implicit(bool team) {
   auto pair_run = [&](std::size_t begin, std::size_t end, std::size_t) {
     return kernels.sweep_pairs(sweep == 0 ? first_view : later_view, begin, end);
   };
+  auto pair_run_again = [&](std::size_t begin, std::size_t end, std::size_t) {
+    return kernels.sweep_pairs(later_view, begin, end);
+  };
   Grains& g = grains_;
   ContactSet& w = wall_contacts_;
   auto wall_visit = [&](std::uint32_t k) {
@@ -725,10 +740,32 @@ void World::solve_dashpots_implicit(bool team) {
     if (record) v.moved += (std::abs(v.vx - before.vx) + std::abs(v.vy - before.vy)) + g.radius[i] * std::abs(v.w - before.w);
     return change;
   };
+  // IntegratorSettings::sweep_by_tile: a region's tiles one at a time, each swept again while its
+  // visit changed a velocity by more than the tolerance (at most max_sweeps times), while its
+  // grains and pairs are in cache; the sweep's largest change is that of each tile's first visit.
+  // A sweep whose tiles all changed by no more than the tolerance visited each once, so the
+  // sweeps stop where they would without it. Each tile's visits depend only on its region's data:
+  // one thread or two, the same bits.
+  const bool by_tile = set.sweep_by_tile && pairs_.size() >= kPrefetchPairs;
+  auto group_by_tiles = [&](std::size_t group) {
+    const std::vector<std::uint32_t>& starts = colouring_.tile_starts[std::min<std::size_t>(group, 1)];
+    if (group >= 2 || starts.size() < 2) return in_group_order(pair_run, wall_visit, group);
+    double largest = 0.0;
+    for (std::size_t b = 0; b + 1 < starts.size(); ++b) {
+      double change = in_colours(pair_run, wall_visit, starts[b], starts[b + 1], group);
+      largest = std::max(largest, change);
+      for (int again = 1; again < set.max_sweeps && change > set.tolerance; ++again)
+        change = in_colours(pair_run_again, wall_visit, starts[b], starts[b + 1], group);
+    }
+    return largest;
+  };
+  auto one_sweep = [&](bool in_team) {
+    return by_tile ? groups_in_order(group_by_tiles, in_team) : in_colour_order(pair_run, wall_visit, in_team);
+  };
   double residual = 0.0;
   if (!team) {
     while (sweep < set.max_sweeps) {
-      residual = in_colour_order(pair_run, wall_visit, false);
+      residual = one_sweep(false);
       ++sweep;
       if (residual <= set.tolerance) break;
     }
@@ -744,7 +781,7 @@ void World::solve_dashpots_implicit(bool team) {
     }
     while (sweep < set.max_sweeps) {
       const auto parity = std::size_t(sweep & 1);
-      const double mine = in_colour_order(pair_run, wall_visit, true);
+      const double mine = one_sweep(true);
       if (t < 2) sweep_largest_[t].value[parity] = mine;
       team_barrier_.wait(int(t));
       const double res = std::max(sweep_largest_[0].value[parity], sweep_largest_[1].value[parity]);

@@ -47,6 +47,8 @@ struct IntegratorSettings {
   bool skip_unchanged = true;  // leave out of a sweep each block of eight grain pairs whose grains'
                                // velocities have changed by less than the tolerance since its
                                // last visit (docs/integrator.md; false: every pair, every sweep)
+  bool sweep_by_tile = true;  // on a list beyond the caches (kPrefetchPairs), sweep each tile of
+                              // grains again while it changes, before the next (docs/integrator.md)
   bool vector_kernel = true; // visit eight pairs at a time where the processor has AVX-512, four
                              // where it has AVX2 (the same bits as the scalar loop; off only to
                              // compare the two)
@@ -214,8 +216,12 @@ class World {
   void drift(int region);
   template <class PairRun, class WallVisit>
   double in_colour_order(PairRun&& pair_run, WallVisit&& wall_visit, bool team);
+  template <class GroupVisit>
+  double groups_in_order(GroupVisit&& group_visit, bool team);
   template <class PairRun, class WallVisit>
   double in_group_order(PairRun&& pair_run, WallVisit&& wall_visit, std::size_t group);
+  template <class PairRun, class WallVisit>
+  double in_colours(PairRun&& pair_run, WallVisit&& wall_visit, std::uint32_t from, std::uint32_t to, std::size_t group);
   template <class PairRunWith, class WallVisit>
   void in_region_order_joining_logged(const PairView& view, PairRunWith&& pair_run_with, WallVisit&& wall_visit);
   // The thread that visits the joining pairs in the step's contact pass (and keeps their sums).

@@ -1,5 +1,6 @@
 #include "engine/world_state.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -83,6 +84,7 @@ void WorldStateAccess::save(ByteWriter& out, const World& w) {
   out.put_vector(w.colouring_.wall_order);
   for (std::uint32_t g : w.colouring_.group_begin) out.put(g);
   out.put(w.colouring_.split);
+  for (const std::vector<std::uint32_t>& starts : w.colouring_.tile_starts) out.put_vector(starts);
   const NeighborList::State ns = w.neighbors_.state();
   out.put(std::uint64_t(ns.grain_ref.size()));
   for (const Position& p : ns.grain_ref) out.put(p.x), out.put(p.y);
@@ -137,6 +139,15 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
   in.get_vector(w.colouring_.wall_order);
   for (std::uint32_t& g : w.colouring_.group_begin) g = in.get<std::uint32_t>();
   w.colouring_.split = in.get<std::uint32_t>();
+  for (std::size_t r = 0; r < 2; ++r) {
+    std::vector<std::uint32_t>& starts = w.colouring_.tile_starts[r];
+    in.get_vector(starts);
+    const std::uint32_t begin = w.colouring_.group_begin[r], end = w.colouring_.group_begin[r + 1];
+    const bool no_list = starts.empty() && begin == end;  // not built yet
+    if (!no_list && (starts.empty() || starts.front() < begin || starts.back() != end ||
+                     !std::is_sorted(starts.begin(), starts.end())))
+      throw std::runtime_error("checkpoint: a region's tiles do not cover its colours");
+  }
   NeighborList::State ns;
   ns.grain_ref.resize(std::size_t(in.get<std::uint64_t>()));
   for (Position& p : ns.grain_ref) p.x = in.get<double>(), p.y = in.get<double>();

@@ -152,6 +152,40 @@ TEST(Colouring, WideBedIsColouredTileByTile) {
   EXPECT_LE(backwards, 2u);
 }
 
+// The tiles the implicit sweeps take one at a time (Colouring::tile_starts): in each region, runs
+// of colours that cover its colours in order, each within two tiles and a half of the 1.2 m wide bed
+// (a tile, the thin part of a neighbour joined to it, and the pairs reaching into the one before), and
+// none thin (at least half the pairs of the fullest: a thin tile is joined to its neighbour).
+TEST(Colouring, EachRegionsTilesCoverItsColoursAndNoneIsThin) {
+  constexpr std::size_t kRows = 20, kCols = 1200;
+  World w = hex_bed(kRows, kCols);
+  w.step();
+  const Colouring& c = w.colouring();
+  const ContactSet& pairs = w.pairs();
+  const double tile = 128.0 * (2.0 * kRadius + w.neighbor_list().skin());
+  for (std::size_t r = 0; r < 2; ++r) {
+    const std::vector<std::uint32_t>& starts = c.tile_starts[r];
+    ASSERT_GE(starts.size(), 4u) << "region " << r << " in fewer than three tiles";
+    EXPECT_EQ(starts.front(), c.group_begin[r]);
+    EXPECT_EQ(starts.back(), c.group_begin[r + 1]);
+    std::uint32_t fullest = 0, thinnest = ~0u;
+    for (std::size_t b = 0; b + 1 < starts.size(); ++b) {
+      ASSERT_LT(starts[b], starts[b + 1]) << "region " << r << ", tile " << b;
+      const std::uint32_t held = c.pair_offsets[starts[b + 1]] - c.pair_offsets[starts[b]];
+      fullest = std::max(fullest, held);
+      thinnest = std::min(thinnest, held);
+      double lo = 1e9, hi = -1e9;
+      for (std::uint32_t k = c.pair_offsets[starts[b]]; k < c.pair_offsets[starts[b + 1]]; ++k)
+        for (std::uint32_t i : {pairs.first[k], pairs.second[k]}) {
+          lo = std::min(lo, w.grains().pos[i].x);
+          hi = std::max(hi, w.grains().pos[i].x);
+        }
+      EXPECT_LT(hi - lo, 2.5 * tile) << "region " << r << ", tile " << b;
+    }
+    EXPECT_GE(2 * thinnest, fullest) << "region " << r;
+  }
+}
+
 // A list long enough for the rebuild's parallel parts (the two regions coloured at once, the
 // per-step arrays zeroed half on each thread, the history applied in a parallel loop) comes out
 // the same as on one thread, to the bit.

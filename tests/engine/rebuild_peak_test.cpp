@@ -6,35 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "engine/huge_pages.hpp"
-#include "engine/world.hpp"
-#include "paper_constants.hpp"
+#include "touching_lattice.hpp"
 
 namespace shearbox::test {
 namespace {
 
-// N disks of the paper in a hex lattice of touching disks, 60 rows deep, on the floor between two
-// walls: about three candidates a grain.
-World touching_lattice(std::size_t n) {
-  const std::size_t rows = 60, cols = (n + rows - 1) / rows;
-  const double width = 2.0 * kRadius * double(cols) + kRadius;
-  Grains g;
-  for (std::size_t j = 0; j < rows; ++j)
-    for (std::size_t i = 0; i < cols && g.size() < n; ++i)
-      g.add({kRadius * (1.0 + 2.0 * double(i) + double(j % 2)), kRadius * (1.0 + std::sqrt(3.0) * double(j))}, {},
-            kRadius, kDensity, 0);
-  Walls walls{Wall{.name = "left", .a = {0, 0}, .b = {0, 0.12}, .material = 1},
-              Wall{.name = "right", .a = {width, 0}, .b = {width, 0.12}, .material = 1},
-              Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
-  WorldSettings s = settings(2.5e-5, {0.0, -9.81});
-  s.integrator.scheme = Scheme::explicit_euler;
-  return World(std::move(g), std::move(walls), paper_laws(), s);
-}
-
 TEST(RebuildPeak, NoMoreThanTheBedHoldsBeforeOrAfter) {
-  World w = touching_lattice(300000);
+  World w = touching_lattice(300000, Scheme::explicit_euler, 2.5e-5);
   w.run(2);  // the first list built and stepped on
   ASSERT_GT(w.pairs().size(), 800000u);
   const std::size_t before = huge_page_bytes().in_use;

@@ -1,0 +1,109 @@
+// The implicit scheme's sweeps tile by tile (IntegratorSettings::sweep_by_tile) on a list beyond
+// the caches: from the same state of a bed pressing together, a step solved so and one solved
+// with whole sweeps give the same velocities to within the solver's tolerance; tile by tile takes
+// fewer sweeps; one thread and two give the same bits; and a checkpoint keeps the tiles.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "engine/world_state.hpp"
+#include "touching_lattice.hpp"
+
+namespace shearbox::test {
+namespace {
+
+constexpr std::size_t kGrains = 100000;  // 298 000 candidates: past kPrefetchPairs
+constexpr double kDt = 1e-4;             // the paper's
+
+World bed() { return touching_lattice(kGrains, Scheme::implicit_dashpots, kDt); }
+
+// A copy of w's state, sweeping tile by tile or not.
+World copy_of(const World& w, bool by_tile) {
+  ByteWriter state;
+  save_world_state(state, w);
+  World copy = bed();
+  ByteReader in(state.data());
+  load_world_state(in, copy);
+  IntegratorSettings s = copy.settings().integrator;
+  s.sweep_by_tile = by_tile;
+  copy.set_integrator(s);
+  return copy;
+}
+
+double largest_velocity_difference(const World& a, const World& b) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < a.grains().size(); ++i) {
+    const Velocity& u = a.grains().vel[i];
+    const Velocity& v = b.grains().vel[i];
+    largest = std::max({largest, std::abs(u.vx - v.vx), std::abs(u.vy - v.vy), kRadius * std::abs(u.w - v.w)});
+  }
+  return largest;
+}
+
+bool same_bits(const World& a, const World& b) {
+  const Grains &g = a.grains(), &h = b.grains();
+  return g.size() == h.size() && std::memcmp(g.pos.data(), h.pos.data(), g.size() * sizeof(Position)) == 0 &&
+         std::equal(g.vel.begin(), g.vel.end(), h.vel.begin(), [](const Velocity& u, const Velocity& v) {
+           return std::memcmp(&u.vx, &v.vx, 3 * sizeof(double)) == 0;
+         });
+}
+
+// Both stop at the first sweep that changes no velocity by more than the tolerance, so they may
+// differ by a few times the tolerance, not more (as leaving out unchanged pairs may:
+// skip_unchanged_test.cpp).
+TEST(TileSweeps, SolveTheStepThatWholeSweepsSolveInFewerSweeps) {
+  World w = bed();
+  w.run(20);  // pressing together: every step takes many sweeps
+  ASSERT_GE(w.pairs().size(), kPrefetchPairs);
+  ASSERT_TRUE(w.settings().integrator.sweep_by_tile);  // the default
+  const double tolerance = w.settings().integrator.tolerance;
+  double largest = 0.0;
+  std::uint64_t tiled_sweeps = 0, whole_sweeps = 0;
+  for (int k = 0; k < 3; ++k) {
+    World tiled = copy_of(w, true), whole = copy_of(w, false);
+    const std::uint64_t t0 = tiled.solver_stats().sweeps, w0 = whole.solver_stats().sweeps;
+    tiled.step();
+    whole.step();
+    ASSERT_EQ(tiled.solver_stats().unconverged_steps, 0u);
+    ASSERT_EQ(whole.solver_stats().unconverged_steps, 0u);
+    tiled_sweeps += tiled.solver_stats().sweeps - t0;
+    whole_sweeps += whole.solver_stats().sweeps - w0;
+    largest = std::max(largest, largest_velocity_difference(tiled, whole));
+    w.step();
+  }
+  RecordProperty("largest_difference_m_per_s", testing::PrintToString(largest));
+  RecordProperty("sweeps_tiled_whole", testing::PrintToString(tiled_sweeps) + " " + testing::PrintToString(whole_sweeps));
+  EXPECT_GT(largest, 0.0) << "the tiles were not swept on their own";
+  EXPECT_LT(largest, 10.0 * tolerance);
+  // Here 12 against 22 (session 23); at a million grains pressing together 2.1 a step against 10.
+  EXPECT_LT(10 * tiled_sweeps, 7 * whole_sweeps) << tiled_sweeps << " sweeps tile by tile, " << whole_sweeps << " whole";
+}
+
+TEST(TileSweeps, OneThreadOrTwoGiveTheSameBits) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  World one = bed();
+  one.run(8);
+  omp_set_num_threads(2);
+  World two = bed();
+  two.run(8);
+  omp_set_num_threads(threads);
+  ASSERT_GE(two.pairs().size(), kPrefetchPairs);
+  EXPECT_TRUE(same_bits(one, two));
+  EXPECT_EQ(one.solver_stats().sweeps, two.solver_stats().sweeps);
+}
+
+TEST(TileSweeps, ComeBackFromACheckpointBitForBit) {
+  World a = bed();
+  a.run(5);
+  World resumed = copy_of(a, true);
+  a.run(3);
+  resumed.run(3);
+  EXPECT_TRUE(same_bits(a, resumed));
+}
+
+}  // namespace
+}  // namespace shearbox::test
