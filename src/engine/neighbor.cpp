@@ -413,8 +413,8 @@ std::uint32_t balanced_split(std::size_t n, const ContactSet& pairs, const LineA
 
 namespace {
 
-// A region's tiles, made of runs of whole tiles that each hold at least half as many pairs as its
-// fullest tile. A thin tile (the last of a row of tiles, or one the regions' split cuts) is
+// A region's tiles, made of runs of whole tiles that each hold at least a quarter as many pairs as
+// its fullest tile. A thin tile (the last of a row of tiles, or one the regions' split cuts) is
 // strongly coupled to its neighbour: swept on its own it converges with it only a sweep at a
 // time (IntegratorSettings::sweep_by_tile; a 300 000-grain bed's last tile of 1 424 pairs beside
 // one of 34 176 took 5.4 sweeps a step, against 2.1 at a million grains).
@@ -425,9 +425,9 @@ void join_thin_tiles(std::vector<std::uint32_t>& starts, const LineAlignedVector
   for (std::size_t b = 0; b + 1 < starts.size(); ++b) fullest = std::max(fullest, pairs(starts[b], starts[b + 1]));
   std::vector<std::uint32_t> joined{starts.front()};
   for (std::size_t b = 1; b + 1 < starts.size(); ++b)
-    if (2 * pairs(joined.back(), starts[b]) >= fullest) joined.push_back(starts[b]);
+    if (4 * pairs(joined.back(), starts[b]) >= fullest) joined.push_back(starts[b]);
   // A thin last run joins the one before.
-  if (joined.size() > 1 && 2 * pairs(joined.back(), starts.back()) < fullest) joined.pop_back();
+  if (joined.size() > 1 && 4 * pairs(joined.back(), starts.back()) < fullest) joined.pop_back();
   joined.push_back(starts.back());
   starts = std::move(joined);
 }

@@ -745,8 +745,10 @@ void World::solve_dashpots_implicit(bool team) {
   // grains and pairs are in cache; the sweep's largest change is that of each tile's first visit.
   // A sweep whose tiles all changed by no more than the tolerance visited each once, so the
   // sweeps stop where they would without it. Each tile's visits depend only on its region's data:
-  // one thread or two, the same bits.
-  const bool by_tile = set.sweep_by_tile && pairs_.size() >= kPrefetchPairs;
+  // one thread or two, the same bits. Only where each region has two tiles or more: a region of
+  // one swept to its own solution before the pairs joining the regions took more sweeps than it
+  // saved (docs/integrator.md).
+  const bool by_tile = set.sweep_by_tile && colouring_.tile_starts[0].size() > 2 && colouring_.tile_starts[1].size() > 2;
   auto group_by_tiles = [&](std::size_t group) {
     const std::vector<std::uint32_t>& starts = colouring_.tile_starts[std::min<std::size_t>(group, 1)];
     if (group >= 2 || starts.size() < 2) return in_group_order(pair_run, wall_visit, group);

@@ -47,8 +47,8 @@ struct IntegratorSettings {
   bool skip_unchanged = true;  // leave out of a sweep each block of eight grain pairs whose grains'
                                // velocities have changed by less than the tolerance since its
                                // last visit (docs/integrator.md; false: every pair, every sweep)
-  bool sweep_by_tile = true;  // on a list beyond the caches (kPrefetchPairs), sweep each tile of
-                              // grains again while it changes, before the next (docs/integrator.md)
+  bool sweep_by_tile = true;  // where each region has two tiles of grains or more, sweep each
+                              // tile again while it changes, before the next (docs/integrator.md)
   bool vector_kernel = true; // visit eight pairs at a time where the processor has AVX-512, four
                              // where it has AVX2 (the same bits as the scalar loop; off only to
                              // compare the two)

@@ -155,7 +155,7 @@ TEST(Colouring, WideBedIsColouredTileByTile) {
 // The tiles the implicit sweeps take one at a time (Colouring::tile_starts): in each region, runs
 // of colours that cover its colours in order, each within two tiles and a half of the 1.2 m wide bed
 // (a tile, the thin part of a neighbour joined to it, and the pairs reaching into the one before), and
-// none thin (at least half the pairs of the fullest: a thin tile is joined to its neighbour).
+// none thin (at least a quarter of the pairs of the fullest: a thin tile is joined to its neighbour).
 TEST(Colouring, EachRegionsTilesCoverItsColoursAndNoneIsThin) {
   constexpr std::size_t kRows = 20, kCols = 1200;
   World w = hex_bed(kRows, kCols);
@@ -182,7 +182,7 @@ TEST(Colouring, EachRegionsTilesCoverItsColoursAndNoneIsThin) {
         }
       EXPECT_LT(hi - lo, 2.5 * tile) << "region " << r << ", tile " << b;
     }
-    EXPECT_GE(2 * thinnest, fullest) << "region " << r;
+    EXPECT_GE(4 * thinnest, fullest) << "region " << r;
   }
 }
 

@@ -1,7 +1,7 @@
-// The implicit scheme's sweeps tile by tile (IntegratorSettings::sweep_by_tile) on a list beyond
-// the caches: from the same state of a bed pressing together, a step solved so and one solved
-// with whole sweeps give the same velocities to within the solver's tolerance; tile by tile takes
-// fewer sweeps; one thread and two give the same bits; and a checkpoint keeps the tiles.
+// The implicit scheme's sweeps tile by tile (IntegratorSettings::sweep_by_tile) on a bed of two
+// tiles or more a region: from the same state of a bed pressing together, a step solved so and one
+// solved with whole sweeps give the same velocities to within the solver's tolerance; tile by tile
+// takes fewer sweeps; one thread and two give the same bits; and a checkpoint keeps the tiles.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -15,7 +15,7 @@
 namespace shearbox::test {
 namespace {
 
-constexpr std::size_t kGrains = 100000;  // 298 000 candidates: past kPrefetchPairs
+constexpr std::size_t kGrains = 30000;  // 0.5 m wide: two tiles a region
 constexpr double kDt = 1e-4;             // the paper's
 
 World bed() { return touching_lattice(kGrains, Scheme::implicit_dashpots, kDt); }
@@ -57,7 +57,7 @@ bool same_bits(const World& a, const World& b) {
 TEST(TileSweeps, SolveTheStepThatWholeSweepsSolveInFewerSweeps) {
   World w = bed();
   w.run(20);  // pressing together: every step takes many sweeps
-  ASSERT_GE(w.pairs().size(), kPrefetchPairs);
+  for (const std::vector<std::uint32_t>& starts : w.colouring().tile_starts) ASSERT_GE(starts.size(), 3u);
   ASSERT_TRUE(w.settings().integrator.sweep_by_tile);  // the default
   const double tolerance = w.settings().integrator.tolerance;
   double largest = 0.0;
@@ -78,7 +78,7 @@ TEST(TileSweeps, SolveTheStepThatWholeSweepsSolveInFewerSweeps) {
   RecordProperty("sweeps_tiled_whole", testing::PrintToString(tiled_sweeps) + " " + testing::PrintToString(whole_sweeps));
   EXPECT_GT(largest, 0.0) << "the tiles were not swept on their own";
   EXPECT_LT(largest, 10.0 * tolerance);
-  // Here 12 against 22 (session 23); at a million grains pressing together 2.1 a step against 10.
+  // Here 12 against 21 (session 23); a million grains pressing together took 2.1 a step against 10.
   EXPECT_LT(10 * tiled_sweeps, 7 * whole_sweeps) << tiled_sweeps << " sweeps tile by tile, " << whole_sweeps << " whole";
 }
 
@@ -91,7 +91,7 @@ TEST(TileSweeps, OneThreadOrTwoGiveTheSameBits) {
   World two = bed();
   two.run(8);
   omp_set_num_threads(threads);
-  ASSERT_GE(two.pairs().size(), kPrefetchPairs);
+  ASSERT_GE(two.colouring().tile_starts[1].size(), 3u);
   EXPECT_TRUE(same_bits(one, two));
   EXPECT_EQ(one.solver_stats().sweeps, two.solver_stats().sweeps);
 }

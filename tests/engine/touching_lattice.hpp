@@ -1,7 +1,8 @@
 #pragma once
 // N disks of the paper in a hex lattice of touching disks, 60 rows deep, on the floor between two
 // walls, under gravity: about three candidates a grain, and a bed that presses together in its
-// first steps. Beds of 90 000 grains or more hold lists beyond the caches (kPrefetchPairs).
+// first steps. 30 000 grains make a bed 0.5 m wide, two tiles a region (NeighborList); 90 000 or
+// more hold lists beyond the caches (kPrefetchPairs).
 #include <cmath>
 #include <cstddef>
 #include <utility>
