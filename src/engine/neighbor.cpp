@@ -416,7 +416,7 @@ namespace {
 // A region's tiles, made of runs of whole tiles that each hold at least a quarter as many pairs as
 // its fullest tile. A thin tile (the last of a row of tiles, or one the regions' split cuts) is
 // strongly coupled to its neighbour: swept on its own it converges with it only a sweep at a
-// time (IntegratorSettings::sweep_by_tile; a 300 000-grain bed's last tile of 1 424 pairs beside
+// time (IntegratorSettings::sweep_order; a 300 000-grain bed's last tile of 1 424 pairs beside
 // one of 34 176 took 5.4 sweeps a step, against 2.1 at a million grains).
 void join_thin_tiles(std::vector<std::uint32_t>& starts, const LineAlignedVector<std::uint32_t>& pair_offsets) {
   if (starts.size() < 3) return;

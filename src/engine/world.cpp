@@ -740,15 +740,20 @@ void World::solve_dashpots_implicit(bool team) {
     if (record) v.moved += (std::abs(v.vx - before.vx) + std::abs(v.vy - before.vy)) + g.radius[i] * std::abs(v.w - before.w);
     return change;
   };
-  // IntegratorSettings::sweep_by_tile: a region's tiles one at a time, each swept again while its
+  // IntegratorSettings::sweep_order: a region's tiles one at a time, each swept again while its
   // visit changed a velocity by more than the tolerance (at most max_sweeps times), while its
   // grains and pairs are in cache; the sweep's largest change is that of each tile's first visit.
   // A sweep whose tiles all changed by no more than the tolerance visited each once, so the
   // sweeps stop where they would without it. Each tile's visits depend only on its region's data:
   // one thread or two, the same bits. Only where each region has two tiles or more: a region of
   // one swept to its own solution before the pairs joining the regions took more sweeps than it
-  // saved (docs/integrator.md).
-  const bool by_tile = set.sweep_by_tile && colouring_.tile_starts[0].size() > 2 && colouring_.tile_starts[1].size() > 2;
+  // saved (docs/integrator.md). By default SweepOrder picks whole sweeps or tiles step by step.
+  const bool tiles_possible = set.sweep_order != SweepOrderChoice::whole &&
+                              colouring_.tile_starts[0].size() > 2 && colouring_.tile_starts[1].size() > 2;
+  const bool choose = tiles_possible && set.sweep_order == SweepOrderChoice::chosen;
+  const bool by_tile = tiles_possible && (!choose || sweep_order_.tiles());
+  if (!team || omp_get_thread_num() == 0) tile_repeats_[0].value = 0;
+  if (!team || omp_get_thread_num() == 1) tile_repeats_[1].value = 0;
   auto group_by_tiles = [&](std::size_t group) {
     const std::vector<std::uint32_t>& starts = colouring_.tile_starts[std::min<std::size_t>(group, 1)];
     if (group >= 2 || starts.size() < 2) return in_group_order(pair_run, wall_visit, group);
@@ -756,8 +761,10 @@ void World::solve_dashpots_implicit(bool team) {
     for (std::size_t b = 0; b + 1 < starts.size(); ++b) {
       double change = in_colours(pair_run, wall_visit, starts[b], starts[b + 1], group);
       largest = std::max(largest, change);
-      for (int again = 1; again < set.max_sweeps && change > set.tolerance; ++again)
+      for (int again = 1; again < set.max_sweeps && change > set.tolerance; ++again) {
         change = in_colours(pair_run_again, wall_visit, starts[b], starts[b + 1], group);
+        tile_repeats_[group].value += colouring_.pair_offsets[starts[b + 1]] - colouring_.pair_offsets[starts[b]];
+      }
     }
     return largest;
   };
@@ -798,6 +805,12 @@ void World::solve_dashpots_implicit(bool team) {
   stats_.max_sweeps_used = std::max(stats_.max_sweeps_used, sweep);
   stats_.last_residual = residual;
   if (residual > set.tolerance) ++stats_.unconverged_steps;
+  if (choose) {  // the regions' pairs: all but the few joining them
+    const double region_pairs = double(group_pairs(0).second - group_pairs(0).first + group_pairs(1).second -
+                                       group_pairs(1).first);
+    const double repeats = double(tile_repeats_[0].value + tile_repeats_[1].value);
+    sweep_order_.took(by_tile, sweep, region_pairs > 0.0 ? repeats / region_pairs : 0.0);
+  }
 }
 
 // The explicit scheme in one pass: each contact's geometry and springs at x_n and its dashpots at

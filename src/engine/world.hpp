@@ -26,6 +26,7 @@
 #include "engine/pair_kernels.hpp"
 #include "engine/parallel.hpp"
 #include "engine/rebuild_tuner.hpp"
+#include "engine/sweep_order.hpp"
 #include "engine/thread_tuner.hpp"
 #include "engine/walls.hpp"
 
@@ -35,6 +36,8 @@ enum class Scheme {
   implicit_dashpots,  // default: stable at Table 1 and dt = 1e-4 s
   explicit_euler,     // symplectic Euler with the dashpots at v_n (what LAMMPS-like codes do)
 };
+
+enum class SweepOrderChoice { chosen, tiles, whole };
 
 struct IntegratorSettings {
   Scheme scheme = Scheme::implicit_dashpots;
@@ -47,8 +50,10 @@ struct IntegratorSettings {
   bool skip_unchanged = true;  // leave out of a sweep each block of eight grain pairs whose grains'
                                // velocities have changed by less than the tolerance since its
                                // last visit (docs/integrator.md; false: every pair, every sweep)
-  bool sweep_by_tile = true;  // where each region has two tiles of grains or more, sweep each
-                              // tile again while it changes, before the next (docs/integrator.md)
+  // Where each region has two tiles of grains or more: sweep each tile again while it changes,
+  // before the next (tiles), whole sweeps (whole), or each step the order that visited the pairs
+  // fewer times lately (chosen: SweepOrder; docs/integrator.md).
+  SweepOrderChoice sweep_order = SweepOrderChoice::chosen;
   bool vector_kernel = true; // visit eight pairs at a time where the processor has AVX-512, four
                              // where it has AVX2 (the same bits as the scalar loop; off only to
                              // compare the two)
@@ -284,6 +289,8 @@ class World {
   // what processor time and at which step the list began stepping.
   ThreadTuner tuner_;
   RebuildTuner rebuild_tuner_;  // and for the rebuilds of lists stepped on two threads
+  SweepOrder sweep_order_;      // whole sweeps or tile by tile (IntegratorSettings::sweep_order)
+  OnItsOwnLine<std::uint64_t> tile_repeats_[2];  // each region's pairs visited again in a tile this step
   ThreadChoice choose_threads_;
   bool two_threads_ = true;
   bool list_timed_ = false;

@@ -104,7 +104,10 @@ void read_simulation(ConfigTable& root, Scene& scene) {
     s.warm_start = integ->boolean("warm_start", s.warm_start);
     s.extrapolate_warm_start = integ->boolean("extrapolate_warm_start", s.extrapolate_warm_start);
     s.skip_unchanged = integ->boolean("skip_unchanged", s.skip_unchanged);
-    s.sweep_by_tile = integ->boolean("sweep_by_tile", s.sweep_by_tile);
+    const std::string order = integ->text("sweep_order", "chosen", {"chosen", "tiles", "whole"});
+    s.sweep_order = order == "tiles" ? SweepOrderChoice::tiles
+                    : order == "whole" ? SweepOrderChoice::whole
+                                       : SweepOrderChoice::chosen;
     s.vector_kernel = integ->boolean("vector_kernel", s.vector_kernel);
     scene.run_beyond_stability_limit = integ->text("stability_limit", "refuse", {"refuse", "warn"}) == "warn";
     integ->finish();

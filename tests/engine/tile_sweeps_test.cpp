@@ -1,7 +1,9 @@
-// The implicit scheme's sweeps tile by tile (IntegratorSettings::sweep_by_tile) on a bed of two
+// The implicit scheme's sweeps tile by tile (IntegratorSettings::sweep_order) on a bed of two
 // tiles or more a region: from the same state of a bed pressing together, a step solved so and one
 // solved with whole sweeps give the same velocities to within the solver's tolerance; tile by tile
-// takes fewer sweeps; one thread and two give the same bits; and a checkpoint keeps the tiles.
+// takes fewer sweeps; one thread and two give the same bits; a checkpoint keeps the tiles and the
+// order's choice (which a resumed run would otherwise make afresh); and the choice (SweepOrder)
+// takes the order with fewer visits.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -9,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/sweep_order.hpp"
 #include "engine/world_state.hpp"
 #include "touching_lattice.hpp"
 
@@ -20,15 +23,15 @@ constexpr double kDt = 1e-4;             // the paper's
 
 World bed() { return touching_lattice(kGrains, Scheme::implicit_dashpots, kDt); }
 
-// A copy of w's state, sweeping tile by tile or not.
-World copy_of(const World& w, bool by_tile) {
+// A copy of w's state, sweeping in `order`.
+World copy_of(const World& w, SweepOrderChoice order) {
   ByteWriter state;
   save_world_state(state, w);
   World copy = bed();
   ByteReader in(state.data());
   load_world_state(in, copy);
   IntegratorSettings s = copy.settings().integrator;
-  s.sweep_by_tile = by_tile;
+  s.sweep_order = order;
   copy.set_integrator(s);
   return copy;
 }
@@ -58,12 +61,11 @@ TEST(TileSweeps, SolveTheStepThatWholeSweepsSolveInFewerSweeps) {
   World w = bed();
   w.run(20);  // pressing together: every step takes many sweeps
   for (const std::vector<std::uint32_t>& starts : w.colouring().tile_starts) ASSERT_GE(starts.size(), 3u);
-  ASSERT_TRUE(w.settings().integrator.sweep_by_tile);  // the default
   const double tolerance = w.settings().integrator.tolerance;
   double largest = 0.0;
   std::uint64_t tiled_sweeps = 0, whole_sweeps = 0;
   for (int k = 0; k < 3; ++k) {
-    World tiled = copy_of(w, true), whole = copy_of(w, false);
+    World tiled = copy_of(w, SweepOrderChoice::tiles), whole = copy_of(w, SweepOrderChoice::whole);
     const std::uint64_t t0 = tiled.solver_stats().sweeps, w0 = whole.solver_stats().sweeps;
     tiled.step();
     whole.step();
@@ -98,11 +100,37 @@ TEST(TileSweeps, OneThreadOrTwoGiveTheSameBits) {
 
 TEST(TileSweeps, ComeBackFromACheckpointBitForBit) {
   World a = bed();
-  a.run(5);
-  World resumed = copy_of(a, true);
+  ASSERT_EQ(a.settings().integrator.sweep_order, SweepOrderChoice::chosen);  // the default
+  a.run(5);  // both orders tried, and the choice made
+  World resumed = copy_of(a, SweepOrderChoice::chosen);
   a.run(3);
   resumed.run(3);
   EXPECT_TRUE(same_bits(a, resumed));
+}
+
+// SweepOrder alone: both orders tried first, then the one with fewer visits a step (a visit again
+// in a tile at kRepeatWeight), and the other once every kTryEvery steps.
+TEST(SweepOrder, TakesTheFewerVisitsAndTriesTheOtherNowAndThen) {
+  SweepOrder order;
+  EXPECT_TRUE(order.tiles());
+  order.took(true, 2, 4.0);  // 2 + 0.5 * 4 = 4 visits
+  EXPECT_FALSE(order.tiles());
+  order.took(false, 10, 0.0);
+  EXPECT_TRUE(order.tiles());
+  int whole_steps = 0;
+  for (int k = 0; k < 10 * SweepOrder::kTryEvery; ++k) {
+    const bool tiles = order.tiles();
+    whole_steps += !tiles;
+    order.took(tiles, tiles ? 2 : 10, tiles ? 4.0 : 0.0);
+  }
+  EXPECT_GE(whole_steps, 9);
+  EXPECT_LE(whole_steps, 11);
+  // The bed changes: tiles now cost 2 + 0.5 * 20 = 12 visits against 10: whole sweeps from the
+  // first step tiles are measured so.
+  order.took(true, 2, 20.0);
+  EXPECT_FALSE(order.tiles());
+  order.took(false, 10, 0.0);
+  EXPECT_FALSE(order.tiles());
 }
 
 }  // namespace
