@@ -9,29 +9,29 @@
 //
 // Each rebuild's seconds a candidate are kept as a running mean for one thread and for two; the
 // next rebuild takes the faster, and every kTryEvery rebuilds the other once, so that a change of
-// spell is seen. ThreadTuner chooses for the steps; this only for the rebuilds of lists whose steps run
+// spell is seen (TwoWayChoice, two threads first). ThreadTuner chooses for the steps; this only for the rebuilds of lists whose steps run
 // on two threads.
 #include <cstddef>
-#include <cstdint>
+
+#include "engine/two_way_choice.hpp"
 
 namespace shearbox {
 
 class RebuildTuner {
  public:
   // Whether the next rebuild should run on two threads.
-  bool two() const { return two_; }
+  bool two() const { return choice_.second(); }
   // The last rebuild, on two threads or one, took `seconds` for `candidates` candidates (the
   // pairs and wall contacts of the list it built).
-  void took(bool two, std::size_t candidates, double seconds);
+  void took(bool two, std::size_t candidates, double seconds) {
+    if (candidates > 0) choice_.took(two, seconds / double(candidates));  // a clock that did not move: nothing
+  }
 
   static constexpr int kTryEvery = 16;   // rebuilds between tries of the choice not taken
   static constexpr double kWeight = 0.25;  // of the latest rebuild in the running mean
 
  private:
-  double per_candidate_[2] = {0.0, 0.0};  // s, one thread and two (0: not measured yet)
-  int since_tried_ = 0;                   // rebuilds since the choice not taken was tried
-  bool last_ = true;                      // the choice of the last rebuild measured
-  bool two_ = true;
+  TwoWayChoice choice_{kTryEvery, kWeight};  // way 1: two threads
 };
 
 }  // namespace shearbox

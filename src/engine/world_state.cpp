@@ -86,8 +86,8 @@ void WorldStateAccess::save(ByteWriter& out, const World& w) {
   out.put(w.colouring_.split);
   for (const std::vector<std::uint32_t>& starts : w.colouring_.tile_starts) out.put_vector(starts);
   const SweepOrder::State order = w.sweep_order_.state();
-  out.put(order.visits[0]), out.put(order.visits[1]);
-  out.put(std::int32_t(order.since_tried)), out.put(std::uint8_t(order.last)), out.put(std::uint8_t(order.tiles));
+  out.put(order.cost[0]), out.put(order.cost[1]);
+  out.put(std::int32_t(order.since_tried)), out.put(std::uint8_t(order.last)), out.put(std::uint8_t(order.second));
   const NeighborList::State ns = w.neighbors_.state();
   out.put(std::uint64_t(ns.grain_ref.size()));
   for (const Position& p : ns.grain_ref) out.put(p.x), out.put(p.y);
@@ -152,9 +152,9 @@ void WorldStateAccess::load(ByteReader& in, World& w) {
       throw std::runtime_error("checkpoint: a region's tiles do not cover its colours");
   }
   SweepOrder::State order;
-  order.visits[0] = in.get<double>(), order.visits[1] = in.get<double>();
+  order.cost[0] = in.get<double>(), order.cost[1] = in.get<double>();
   order.since_tried = in.get<std::int32_t>();
-  order.last = in.get<std::uint8_t>() != 0, order.tiles = in.get<std::uint8_t>() != 0;
+  order.last = in.get<std::uint8_t>() != 0, order.second = in.get<std::uint8_t>() != 0;
   w.sweep_order_.restore(order);
   NeighborList::State ns;
   ns.grain_ref.resize(std::size_t(in.get<std::uint64_t>()));

@@ -42,12 +42,13 @@ inline World sheared_bed() {
   return w;
 }
 
-// A copy of `w`'s state whose integrator settings `change` edits.
-template <class Change>
-World copy_with(const World& w, Change&& change) {
+// A copy of `w`'s state whose integrator settings `change` edits, in a World that `make` builds
+// as w was built.
+template <class Change, class Make = World (*)()>
+World copy_with(const World& w, Change&& change, Make&& make = sheared_bed_at_rest) {
   ByteWriter state;
   save_world_state(state, w);
-  World copy = sheared_bed_at_rest();
+  World copy = make();
   ByteReader in(state.data());
   load_world_state(in, copy);
   IntegratorSettings s = copy.settings().integrator;

@@ -8,42 +8,23 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 #include "engine/sweep_order.hpp"
-#include "engine/world_state.hpp"
+#include "sheared_bed.hpp"  // copy_with, largest_velocity_difference
 #include "touching_lattice.hpp"
 
 namespace shearbox::test {
 namespace {
 
 constexpr std::size_t kGrains = 30000;  // 0.5 m wide: two tiles a region
-constexpr double kDt = 1e-4;             // the paper's
+constexpr double kDt = 1e-4;            // the paper's
 
 World bed() { return touching_lattice(kGrains, Scheme::implicit_dashpots, kDt); }
 
 // A copy of w's state, sweeping in `order`.
 World copy_of(const World& w, SweepOrderChoice order) {
-  ByteWriter state;
-  save_world_state(state, w);
-  World copy = bed();
-  ByteReader in(state.data());
-  load_world_state(in, copy);
-  IntegratorSettings s = copy.settings().integrator;
-  s.sweep_order = order;
-  copy.set_integrator(s);
-  return copy;
-}
-
-double largest_velocity_difference(const World& a, const World& b) {
-  double largest = 0.0;
-  for (std::size_t i = 0; i < a.grains().size(); ++i) {
-    const Velocity& u = a.grains().vel[i];
-    const Velocity& v = b.grains().vel[i];
-    largest = std::max({largest, std::abs(u.vx - v.vx), std::abs(u.vy - v.vy), kRadius * std::abs(u.w - v.w)});
-  }
-  return largest;
+  return copy_with(w, [order](IntegratorSettings& s) { s.sweep_order = order; }, bed);
 }
 
 bool same_bits(const World& a, const World& b) {
