@@ -9,8 +9,8 @@
 //
 // Each rebuild's seconds a candidate are kept as a running mean for one thread and for two; the
 // next rebuild takes the faster, and every kTryEvery rebuilds the other once, so that a change of
-// spell is seen (TwoWayChoice, two threads first). ThreadTuner chooses for the steps; this only for the rebuilds of lists whose steps run
-// on two threads.
+// spell is seen (TwoWayChoice, two threads first). ThreadTuner chooses for the steps; this only
+// for the rebuilds of lists whose steps run on two threads.
 #include <cstddef>
 
 #include "engine/two_way_choice.hpp"
@@ -24,7 +24,8 @@ class RebuildTuner {
   // The last rebuild, on two threads or one, took `seconds` for `candidates` candidates (the
   // pairs and wall contacts of the list it built).
   void took(bool two, std::size_t candidates, double seconds) {
-    if (candidates > 0) choice_.took(two, seconds / double(candidates));  // a clock that did not move: nothing
+    // A clock that did not move teaches nothing.
+    if (candidates > 0) choice_.took(two, seconds / double(candidates));
   }
 
   static constexpr int kTryEvery = 16;   // rebuilds between tries of the choice not taken

@@ -1,9 +1,9 @@
 #pragma once
 // Whole sweeps or tile by tile (IntegratorSettings::sweep_order = chosen) for the implicit
-// scheme's next step, chosen from the pair visits each took a step. Tile by tile takes fewer sweeps over the
-// whole bed but visits a tile again while it changes: on a 60-row bed a million grains wide, 2.1
-// sweeps and 2.2 visits again a step against 10 whole sweeps; on a tall bed collapsing, 4.2 and
-// 8.2 against 7.8, and 1.13x to 1.19x the time (docs/integrator.md). A visit again counts
+// scheme's next step, chosen from the pair visits each took a step. Tile by tile takes fewer
+// sweeps over the whole bed but visits a tile again while it changes: on a 60-row bed a million
+// grains wide, 2.1 sweeps and 2.2 visits again a step against 10 whole sweeps; on a tall bed
+// collapsing, 4.2 and 8.2 against 7.8, and 1.13x to 1.19x the time (docs/integrator.md). A visit again counts
 // kRepeatWeight of a sweep's: the tile's data are in cache (a million grains: about 9 ns a grain
 // against 17 from memory), and no barrier between the threads follows it. Counts, not times: the
 // choice depends only on the bed, so it is the same on one thread and two, and comes back from a

@@ -746,7 +746,7 @@ void World::solve_dashpots_implicit(bool team) {
   // A sweep whose tiles all changed by no more than the tolerance visited each once, so the
   // sweeps stop where they would without it. Each tile's visits depend only on its region's data:
   // one thread or two, the same bits. Only where each region has two tiles or more: a region of
-  // one swept to its own solution before the pairs joining the regions took more sweeps than it
+  // one swept to its own solution before the pairs joining the regions cost more time than it
   // saved (docs/integrator.md). By default SweepOrder picks whole sweeps or tiles step by step.
   const bool tiles_possible = set.sweep_order != SweepOrderChoice::whole &&
                               colouring_.tile_starts[0].size() > 2 && colouring_.tile_starts[1].size() > 2;
