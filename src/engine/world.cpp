@@ -755,8 +755,8 @@ void World::solve_dashpots_implicit(bool team) {
   if (!team || omp_get_thread_num() == 0) tile_repeats_[0].value = 0;
   if (!team || omp_get_thread_num() == 1) tile_repeats_[1].value = 0;
   auto group_by_tiles = [&](std::size_t group) {
-    const std::vector<std::uint32_t>& starts = colouring_.tile_starts[std::min<std::size_t>(group, 1)];
-    if (group >= 2 || starts.size() < 2) return in_group_order(pair_run, wall_visit, group);
+    if (group >= 2) return in_group_order(pair_run, wall_visit, group);  // the joining pairs: once a sweep
+    const std::vector<std::uint32_t>& starts = colouring_.tile_starts[group];
     double largest = 0.0;
     for (std::size_t b = 0; b + 1 < starts.size(); ++b) {
       double change = in_colours(pair_run, wall_visit, starts[b], starts[b + 1], group);
