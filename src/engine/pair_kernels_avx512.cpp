@@ -73,50 +73,58 @@ SHEARBOX_AVX512 inline Pairs8 load_pairs(const double* base, const std::uint32_t
   return {_mm512_permutex2var_pd(lo, even, hi), _mm512_permutex2var_pd(lo, odd, hi)};
 }
 
-// The velocities of eight grains as three vectors.
+// The velocities of eight grains as vectors, each grain's record (Velocity: vx, vy, w, moved) read
+// and written whole, one 32-byte access a grain, and transposed in registers: half the loads and
+// stores of reading it as a pair of doubles and a double.
 struct Velocities8 {
-  __m512d x, y, w;
+  __m512d x, y, w, moved;
 };
-// Eight doubles at base + g[k] * stride, by scalar loads: the spins are read this way rather than
-// by a gather, which cost a fifth of the explicit pass (perf, docs/performance.md item 29).
-SHEARBOX_AVX512 inline __m512d load_scattered(const double* base, const std::uint32_t* g, std::size_t stride) {
-  auto two = [&](int k) {
-    return _mm_loadh_pd(_mm_load_sd(base + std::size_t(g[k]) * stride), base + std::size_t(g[k + 1]) * stride);
-  };
-  const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(0)), two(2), 1);
-  const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(two(4)), two(6), 1);
-  return _mm512_insertf64x4(_mm512_castpd256_pd512(lo), hi, 1);
+// Eight records as they are stored, two to a vector: a = (g0, g2), b = (g1, g3), c = (g4, g6),
+// d = (g5, g7), so that unpacking a with b and c with d, then taking 128-bit lanes, puts each field
+// in grain order.
+struct Records8 {
+  __m512d a, b, c, d;
+};
+SHEARBOX_AVX512 inline __m512d two_records(const Velocity* vel, std::uint32_t low, std::uint32_t high) {
+  return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(&vel[low].vx)), _mm256_loadu_pd(&vel[high].vx), 1);
+}
+SHEARBOX_AVX512 inline Records8 load_records(const Velocity* vel, const std::uint32_t* g) {
+  return {two_records(vel, g[0], g[2]), two_records(vel, g[1], g[3]), two_records(vel, g[4], g[6]),
+          two_records(vel, g[5], g[7])};
+}
+// Each grain's `moved` alone (the sweeps' test whether a block can be left out).
+SHEARBOX_AVX512 inline __m512d moved_of(const Records8& r) {
+  return _mm512_shuffle_f64x2(_mm512_unpackhi_pd(r.a, r.b), _mm512_unpackhi_pd(r.c, r.d), _MM_SHUFFLE(3, 1, 3, 1));
+}
+SHEARBOX_AVX512 inline Velocities8 velocities_of(const Records8& r) {
+  // Lanes of 128 bits: xw = (x0 x1)(w0 w1)(x2 x3)(w2 w3) from a, b; ym likewise with y and moved.
+  const __m512d xw_low = _mm512_unpacklo_pd(r.a, r.b), xw_high = _mm512_unpacklo_pd(r.c, r.d);
+  const __m512d ym_low = _mm512_unpackhi_pd(r.a, r.b), ym_high = _mm512_unpackhi_pd(r.c, r.d);
+  return {_mm512_shuffle_f64x2(xw_low, xw_high, _MM_SHUFFLE(2, 0, 2, 0)),
+          _mm512_shuffle_f64x2(ym_low, ym_high, _MM_SHUFFLE(2, 0, 2, 0)),
+          _mm512_shuffle_f64x2(xw_low, xw_high, _MM_SHUFFLE(3, 1, 3, 1)),
+          _mm512_shuffle_f64x2(ym_low, ym_high, _MM_SHUFFLE(3, 1, 3, 1))};
 }
 SHEARBOX_AVX512 inline Velocities8 load_velocities(const Velocity* vel, const std::uint32_t* g) {
-  const Pairs8 xy = load_pairs<4>(&vel->vx, g);
-  return {xy.x, xy.y, load_scattered(&vel->w, g, 4)};
+  return velocities_of(load_records(vel, g));
 }
+// The records of the lanes of m written back whole (the others: not written), as
+// load_velocities() reads them.
 SHEARBOX_AVX512 inline void store_velocities(Velocity* vel, const std::uint32_t* g, __mmask8 m, const Velocities8& v) {
-  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
-  alignas(64) double xy[16], w[8];
-  _mm512_store_pd(xy, _mm512_permutex2var_pd(v.x, first, v.y));
-  _mm512_store_pd(xy + 8, _mm512_permutex2var_pd(v.x, second, v.y));
-  _mm512_store_pd(w, v.w);
-  for (unsigned k = 0; k < 8; ++k) {
-    if (!(m >> k & 1u)) continue;
-    Velocity& out = vel[g[k]];
-    _mm_storeu_pd(&out.vx, _mm_load_pd(xy + 2 * k));
-    out.w = w[k];
-  }
-}
-
-// The first two doubles of eight records `Stride` doubles long (masked lanes: not written), as
-// load_pairs() reads them.
-template <int Stride>
-SHEARBOX_AVX512 inline void store_pairs(double* base, const std::uint32_t* g, __mmask8 m, const Pairs8& v) {
-  const __m512i first = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), second = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
-  alignas(64) double xy[16];
-  _mm512_store_pd(xy, _mm512_permutex2var_pd(v.x, first, v.y));
-  _mm512_store_pd(xy + 8, _mm512_permutex2var_pd(v.x, second, v.y));
-  for (unsigned k = 0; k < 8; ++k) {
-    if (!(m >> k & 1u)) continue;
-    _mm_storeu_pd(base + std::size_t(g[k]) * Stride, _mm_load_pd(xy + 2 * k));
-  }
+  const __m512i low = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0), high = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+  const __m512d xw_low = _mm512_permutex2var_pd(v.x, low, v.w), xw_high = _mm512_permutex2var_pd(v.x, high, v.w);
+  const __m512d ym_low = _mm512_permutex2var_pd(v.y, low, v.moved), ym_high = _mm512_permutex2var_pd(v.y, high, v.moved);
+  const Records8 r{_mm512_unpacklo_pd(xw_low, ym_low), _mm512_unpackhi_pd(xw_low, ym_low),
+                   _mm512_unpacklo_pd(xw_high, ym_high), _mm512_unpackhi_pd(xw_high, ym_high)};
+  // (No lambda: GCC does not give a lambda its function's target attribute.)
+  if (m & 0x01u) _mm256_storeu_pd(&vel[g[0]].vx, _mm512_castpd512_pd256(r.a));
+  if (m & 0x02u) _mm256_storeu_pd(&vel[g[1]].vx, _mm512_castpd512_pd256(r.b));
+  if (m & 0x04u) _mm256_storeu_pd(&vel[g[2]].vx, _mm512_extractf64x4_pd(r.a, 1));
+  if (m & 0x08u) _mm256_storeu_pd(&vel[g[3]].vx, _mm512_extractf64x4_pd(r.b, 1));
+  if (m & 0x10u) _mm256_storeu_pd(&vel[g[4]].vx, _mm512_castpd512_pd256(r.c));
+  if (m & 0x20u) _mm256_storeu_pd(&vel[g[5]].vx, _mm512_castpd512_pd256(r.d));
+  if (m & 0x40u) _mm256_storeu_pd(&vel[g[6]].vx, _mm512_extractf64x4_pd(r.c, 1));
+  if (m & 0x80u) _mm256_storeu_pd(&vel[g[7]].vx, _mm512_extractf64x4_pd(r.d, 1));
 }
 
 // The laws of eight pairs: broadcast when they share one (the usual case), gathered otherwise.
@@ -175,7 +183,7 @@ SHEARBOX_AVX512 __attribute__((always_inline)) inline void apply_or_log8(const P
     return;
   }
   const __m512d z = _mm512_set1_pd(-0.0);
-  Velocities8 a{z, z, z}, b{z, z, z};
+  Velocities8 a{z, z, z, z}, b{z, z, z, z};
   add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, fn, ft);
   const ImpulseLog& log = *p.log;
   const std::size_t e = k - log.origin;  // all eight lanes: those apart are never read
@@ -459,14 +467,12 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
     if (p.prefetch) prefetch_sweep(p, n);
     const __mmask8 m = load_mask(p.active + n);
     if (m == 0) continue;
-    // Each grain's spin and its record of changes (Velocity::moved) come in one load.
-    const Pairs8 spin_i = load_pairs<4>(&p.vel->w, p.i + n), spin_j = load_pairs<4>(&p.vel->w, p.j + n);
+    const Records8 records_i = load_records(p.vel, p.i + n), records_j = load_records(p.vel, p.j + n);
     if (skipping) {  // block_unchanged()
-      const __m512d since = _mm512_sub_pd(_mm512_add_pd(spin_i.y, spin_j.y), _mm512_loadu_pd(p.seen + n));
+      const __m512d since = _mm512_sub_pd(_mm512_add_pd(moved_of(records_i), moved_of(records_j)), _mm512_loadu_pd(p.seen + n));
       if ((_mm512_cmp_pd_mask(since, skip_below, _CMP_LT_OQ) & m) == m) continue;
     }
-    const Pairs8 xy_i = load_pairs<4>(&p.vel->vx, p.i + n), xy_j = load_pairs<4>(&p.vel->vx, p.j + n);
-    Velocities8 a{xy_i.x, xy_i.y, spin_i.x}, b{xy_j.x, xy_j.y, spin_j.x};
+    Velocities8 a = velocities_of(records_i), b = velocities_of(records_j);
     const Inertia8 q = load_inertia(p, n);
     const Laws8 law = load_laws(p.laws, load_u32(p.law + n), m);
     const __m512d nx = _mm512_loadu_pd(p.nx + n), ny = _mm512_loadu_pd(p.ny + n);
@@ -498,20 +504,17 @@ SHEARBOX_AVX512 double sweep_pairs_avx512(const PairView& p, std::size_t begin, 
     store_bytes(p.sliding + n, (load_bytes(p.sliding + n) & mask_bytes(static_cast<__mmask8>(~m))) |
                                    mask_bytes(slides & m));
     add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, d_n, d_t);
-    Pairs8 moved_i{a.w, spin_i.y}, moved_j{b.w, spin_j.y};
     if (p.seen) {  // record_visit()
       const __m512d px = _mm512_mul_pd(dt, _mm512_sub_pd(_mm512_mul_pd(neg(d_n), nx), _mm512_mul_pd(d_t, ny)));
       const __m512d py = _mm512_mul_pd(dt, _mm512_add_pd(_mm512_mul_pd(neg(d_n), ny), _mm512_mul_pd(d_t, nx)));
       const __m512d size =
           _mm512_add_pd(_mm512_add_pd(abs(px), abs(py)), _mm512_mul_pd(two, abs(_mm512_mul_pd(dt, d_t))));
-      moved_i.y = _mm512_add_pd(moved_i.y, _mm512_mul_pd(q.im, size));
-      moved_j.y = _mm512_add_pd(moved_j.y, _mm512_mul_pd(q.jm, size));
-      _mm512_mask_storeu_pd(p.seen + n, m, _mm512_add_pd(moved_i.y, moved_j.y));
+      a.moved = _mm512_add_pd(a.moved, _mm512_mul_pd(q.im, size));
+      b.moved = _mm512_add_pd(b.moved, _mm512_mul_pd(q.jm, size));
+      _mm512_mask_storeu_pd(p.seen + n, m, _mm512_add_pd(a.moved, b.moved));
     }
-    store_pairs<4>(&p.vel->vx, p.i + n, m, {a.x, a.y});
-    store_pairs<4>(&p.vel->w, p.i + n, m, moved_i);
-    store_pairs<4>(&p.vel->vx, p.j + n, m, {b.x, b.y});
-    store_pairs<4>(&p.vel->w, p.j + n, m, moved_j);
+    store_velocities(p.vel, p.i + n, m, a);
+    store_velocities(p.vel, p.j + n, m, b);
     const __m512d change = _mm512_mul_pd(dt, std_max(_mm512_mul_pd(abs(d_n), w_n), _mm512_mul_pd(abs(d_t), w_t)));
     largest = _mm512_mask_mov_pd(largest, m, std_max(largest, change));
   }
