@@ -118,54 +118,31 @@ KERNEL V4 load_scattered(const double* base, const std::uint32_t* g, std::size_t
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(two(0)), two(2), 1);
 }
 
+// The velocities of four grains as vectors, each grain's record (Velocity: vx, vy, w, moved) read
+// and written whole, one 32-byte access a grain, and transposed in registers (4 x 4): half the
+// loads and stores of reading it as a pair of doubles and a double.
 struct Velocities4 {
-  V4 x, y, w;
+  V4 x, y, w, moved;
 };
 KERNEL Velocities4 load_velocities(const Velocity* vel, const std::uint32_t* g) {
-  const Pairs4 xy = load_pairs<4>(&vel->vx, g);
-  return {xy.x, xy.y, load_scattered(&vel->w, g, 4)};
+  const V4 r0 = _mm256_loadu_pd(&vel[g[0]].vx), r1 = _mm256_loadu_pd(&vel[g[1]].vx);
+  const V4 r2 = _mm256_loadu_pd(&vel[g[2]].vx), r3 = _mm256_loadu_pd(&vel[g[3]].vx);
+  // x0 x1 w0 w1, y0 y1 m0 m1, and the same of grains 2 and 3.
+  const V4 xw01 = _mm256_unpacklo_pd(r0, r1), ym01 = _mm256_unpackhi_pd(r0, r1);
+  const V4 xw23 = _mm256_unpacklo_pd(r2, r3), ym23 = _mm256_unpackhi_pd(r2, r3);
+  return {_mm256_permute2f128_pd(xw01, xw23, 0x20), _mm256_permute2f128_pd(ym01, ym23, 0x20),
+          _mm256_permute2f128_pd(xw01, xw23, 0x31), _mm256_permute2f128_pd(ym01, ym23, 0x31)};
 }
-// Four lanes at once when all four are written (most blocks: the pairs touching lead each colour),
-// else lane by lane through memory.
+// The records of the lanes of m written back whole (the others: not written), as
+// load_velocities() reads them.
 KERNEL void store_velocities(Velocity* vel, const std::uint32_t* g, M4 m, const Velocities4& v) {
-  const V4 even = _mm256_unpacklo_pd(v.x, v.y), odd = _mm256_unpackhi_pd(v.x, v.y);  // x0 y0 x2 y2, x1 y1 x3 y3
+  const V4 xw01 = _mm256_permute2f128_pd(v.x, v.w, 0x20), xw23 = _mm256_permute2f128_pd(v.x, v.w, 0x31);
+  const V4 ym01 = _mm256_permute2f128_pd(v.y, v.moved, 0x20), ym23 = _mm256_permute2f128_pd(v.y, v.moved, 0x31);
   const int lanes = bits(m);
-  if (lanes == 0b1111) {
-    const __m128d w01 = _mm256_castpd256_pd128(v.w), w23 = _mm256_extractf128_pd(v.w, 1);
-    _mm_storeu_pd(&vel[g[0]].vx, _mm256_castpd256_pd128(even));
-    _mm_storel_pd(&vel[g[0]].w, w01);
-    _mm_storeu_pd(&vel[g[1]].vx, _mm256_castpd256_pd128(odd));
-    _mm_storeh_pd(&vel[g[1]].w, w01);
-    _mm_storeu_pd(&vel[g[2]].vx, _mm256_extractf128_pd(even, 1));
-    _mm_storel_pd(&vel[g[2]].w, w23);
-    _mm_storeu_pd(&vel[g[3]].vx, _mm256_extractf128_pd(odd, 1));
-    _mm_storeh_pd(&vel[g[3]].w, w23);
-    return;
-  }
-  alignas(32) double xy[8], w[4];
-  store(xy, even);
-  store(xy + 4, odd);
-  store(w, v.w);
-  static constexpr int kAt[4] = {0, 4, 2, 6};
-  for (unsigned k = 0; k < 4; ++k) {
-    if (!(lanes >> k & 1)) continue;
-    Velocity& out = vel[g[k]];
-    _mm_storeu_pd(&out.vx, _mm_load_pd(xy + kAt[k]));
-    out.w = w[k];
-  }
-}
-
-// The first two doubles of four records `Stride` doubles long (lanes not in m: not written), as
-// load_pairs() reads them.
-template <int Stride>
-KERNEL void store_pairs(double* base, const std::uint32_t* g, M4 m, const Pairs4& v) {
-  const V4 even = _mm256_unpacklo_pd(v.x, v.y), odd = _mm256_unpackhi_pd(v.x, v.y);  // x0 y0 x2 y2, x1 y1 x3 y3
-  const int lanes = bits(m);
-  auto at = [&](int k) { return base + std::size_t(g[k]) * Stride; };
-  if (lanes & 1) _mm_storeu_pd(at(0), _mm256_castpd256_pd128(even));
-  if (lanes & 2) _mm_storeu_pd(at(1), _mm256_castpd256_pd128(odd));
-  if (lanes & 4) _mm_storeu_pd(at(2), _mm256_extractf128_pd(even, 1));
-  if (lanes & 8) _mm_storeu_pd(at(3), _mm256_extractf128_pd(odd, 1));
+  if (lanes & 1) _mm256_storeu_pd(&vel[g[0]].vx, _mm256_unpacklo_pd(xw01, ym01));
+  if (lanes & 2) _mm256_storeu_pd(&vel[g[1]].vx, _mm256_unpackhi_pd(xw01, ym01));
+  if (lanes & 4) _mm256_storeu_pd(&vel[g[2]].vx, _mm256_unpacklo_pd(xw23, ym23));
+  if (lanes & 8) _mm256_storeu_pd(&vel[g[3]].vx, _mm256_unpackhi_pd(xw23, ym23));
 }
 
 // The laws of four pairs: broadcast when they share one (the usual case), gathered otherwise.
@@ -221,7 +198,7 @@ KERNEL void apply_or_log4(const PairView& p, std::size_t k, M4 m, V4 nx, V4 ny, 
     return;
   }
   const V4 z = set1(-0.0);
-  Velocities4 a{z, z, z}, b{z, z, z};
+  Velocities4 a{z, z, z, z}, b{z, z, z, z};
   add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, fn, ft);
   const ImpulseLog& log = *p.log;
   const std::size_t e = k - log.origin;  // all four lanes: those apart are never read
@@ -455,10 +432,7 @@ KERNEL void sweep4(const PairView& p, std::size_t n, V4& largest) {
   const V4 dt = set1(p.dt), zero = _mm256_setzero_pd();
   const M4 m = load_mask(p.active + n);
   if (bits(m) == 0) return;
-  // Each grain's spin and its record of changes (Velocity::moved) come in one load.
-  const Pairs4 spin_i = load_pairs<4>(&p.vel->w, p.i + n), spin_j = load_pairs<4>(&p.vel->w, p.j + n);
-  const Pairs4 xy_i = load_pairs<4>(&p.vel->vx, p.i + n), xy_j = load_pairs<4>(&p.vel->vx, p.j + n);
-  Velocities4 a{xy_i.x, xy_i.y, spin_i.x}, b{xy_j.x, xy_j.y, spin_j.x};
+  Velocities4 a = load_velocities(p.vel, p.i + n), b = load_velocities(p.vel, p.j + n);
   const Inertia4 q = load_inertia(p, n);
   const Laws4 law = laws_of(p, n);
   const V4 nx = load(p.nx + n), ny = load(p.ny + n);
@@ -485,19 +459,16 @@ KERNEL void sweep4(const PairView& p, std::size_t n, V4& largest) {
   store_masked(p.dash_t + n, m, dash_t);
   store_bytes(p.sliding + n, (load_bytes(p.sliding + n) & mask_bytes(none_of(m))) | mask_bytes(both(slides, m)));
   add_impulse(a, b, dt, nx, ny, arm_i, arm_j, q, d_n, d_t);
-  Pairs4 moved_i{a.w, spin_i.y}, moved_j{b.w, spin_j.y};
   if (p.seen) {  // record_visit()
     const V4 px = mul(dt, sub(mul(neg(d_n), nx), mul(d_t, ny)));
     const V4 py = mul(dt, add(mul(neg(d_n), ny), mul(d_t, nx)));
     const V4 size = add(add(abs(px), abs(py)), mul(set1(2.0), abs(mul(dt, d_t))));
-    moved_i.y = add(moved_i.y, mul(q.im, size));
-    moved_j.y = add(moved_j.y, mul(q.jm, size));
-    store_masked(p.seen + n, m, add(moved_i.y, moved_j.y));
+    a.moved = add(a.moved, mul(q.im, size));
+    b.moved = add(b.moved, mul(q.jm, size));
+    store_masked(p.seen + n, m, add(a.moved, b.moved));
   }
-  store_pairs<4>(&p.vel->vx, p.i + n, m, {a.x, a.y});
-  store_pairs<4>(&p.vel->w, p.i + n, m, moved_i);
-  store_pairs<4>(&p.vel->vx, p.j + n, m, {b.x, b.y});
-  store_pairs<4>(&p.vel->w, p.j + n, m, moved_j);
+  store_velocities(p.vel, p.i + n, m, a);
+  store_velocities(p.vel, p.j + n, m, b);
   const V4 change = mul(dt, std_max(mul(abs(d_n), w_n), mul(abs(d_t), w_t)));
   largest = blend(m, largest, std_max(largest, change));
 }
