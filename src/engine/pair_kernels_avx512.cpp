@@ -53,8 +53,9 @@ SHEARBOX_AVX512 inline __mmask8 load_mask(const std::uint8_t* bytes8) {
   return static_cast<__mmask8>(_pext_u64(load_bytes(bytes8), kLowBits));
 }
 
-// Gathers are slow on some processors and scatters slower, so the grains' records are read as
-// pairs of doubles and de-interleaved, and written back with plain stores.
+// Gathers are slow on some processors and scatters slower, so the grains' records are read with
+// plain loads (a position or an inverse mass as a pair of doubles, a velocity whole) and
+// de-interleaved in registers, and written back with plain stores.
 SHEARBOX_AVX512 inline __m512d pack4(const double* a, const double* b, const double* c, const double* d) {
   const __m256d ab = _mm256_insertf128_pd(_mm256_zextpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(b), 1);
   const __m256d cd = _mm256_insertf128_pd(_mm256_zextpd128_pd256(_mm_loadu_pd(c)), _mm_loadu_pd(d), 1);
