@@ -23,6 +23,14 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # Results must not depend on the compiler contracting a*b+c into one rounding: bit-identical
 # output across builds and thread counts is a promise of the program.
 add_compile_options(-ffp-contract=off)
+# GCC's SLP vectorizer still fuses a pair a*b - c, a*b + c into one vfmaddsub where the target has
+# FMA (GCC 12 with -march=native), -ffp-contract=off or not: the scalar loops then no longer give
+# the vector kernels' bits, and the kernel tests fail. Off, it costs the default build nothing
+# measurable (docs/performance.md, What did not help, Session 24), and a -march=native build gives
+# the default build's bits.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
 
 function(shearbox_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
