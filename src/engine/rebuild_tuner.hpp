@@ -24,7 +24,8 @@ class RebuildTuner {
   // The last rebuild, on two threads or one, took `seconds` for `candidates` candidates (the
   // pairs and wall contacts of the list it built).
   void took(bool two, std::size_t candidates, double seconds) {
-    // A clock that did not move teaches nothing.
+    // An empty list teaches nothing, nor does a clock that did not move (TwoWayChoice ignores a
+    // cost of 0).
     if (candidates > 0) choice_.took(two, seconds / double(candidates));
   }
 
