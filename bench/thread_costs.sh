@@ -10,11 +10,17 @@
 #     step's spinning waits are inlined in World::run and World::solve_dashpots_implicit; libgomp
 #     and sched_yield are the rebuilds' and the yielding waits).
 # A thread busier than the other by far, with the same work, runs on a slower virtual CPU
-# (performance.md, "What it would take", session 16): rerun with OMP_PROC_BIND=true
-# OMP_PLACES="{1},{0}" in the environment to see whether the busy thread follows the CPU.
+# (performance.md, "What it would take", session 16). With --pinned, two more two-thread runs
+# tell the two apart: thread 0 on CPU 0 and thread 1 on CPU 1, then the other way round. If thread
+# 1 has W1/W0 times thread 0's work and CPU 1 takes c times as long as CPU 0 for the same work,
+# thread 1 is busy r_a = c W1/W0 times as long as thread 0 in the first run and r_b = (W1/W0)/c in
+# the second, so W1/W0 = sqrt(r_a r_b) and c = sqrt(r_a / r_b). Thread 0's work includes the
+# step's serial part (thread 0 ends each step while thread 1 waits). This assumes that the CPUs'
+# speeds hold over both runs; on these VMs they drift within minutes (performance.md, session 25),
+# so take the figures of several sittings.
 #
 #   bench/thread_costs.sh [--workload peer|converged|paper] [--scheme explicit|implicit]
-#                         [--shearbox BINARY] [--top N]
+#                         [--shearbox BINARY] [--top N] [--pinned]
 #
 # Installs Debian's linux-perf if `perf` is missing. Timings move with the machine's load: compare
 # runs of one sitting, alternated.
@@ -26,13 +32,15 @@ shearbox="$root/build/release/shearbox"
 workload=converged
 scheme=explicit
 top=15
+pinned=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --workload) workload="$2"; shift 2 ;;
     --scheme) scheme="$2"; shift 2 ;;
     --shearbox) shearbox="$2"; shift 2 ;;
     --top) top="$2"; shift 2 ;;
-    *) echo "usage: $0 [--workload peer|converged|paper] [--scheme explicit|implicit] [--shearbox BINARY] [--top N]" >&2
+    --pinned) pinned=1; shift ;;
+    *) echo "usage: $0 [--workload peer|converged|paper] [--scheme explicit|implicit] [--shearbox BINARY] [--top N] [--pinned]" >&2
        exit 2 ;;
   esac
 done
@@ -64,11 +72,15 @@ fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# perf record of one run on $1 threads; leaves $work/t$1.data and the run's output in $work/out$1.
-record() {
-  perf record -q -F 1000 -o "$work/t$1.data" "$shearbox" run "$config" --out "$work/out$1" --force --quiet \
-    --threads "$1" "${extra[@]}" > "$work/log$1.txt" 2>&1 || { cat "$work/log$1.txt" >&2; exit 1; }
+# perf record of one run on $2 threads (the environment $3..., if given, set for it); leaves
+# $work/t$1.data and the run's output in $work/out$1.
+record_as() {
+  local name="$1" threads="$2"
+  shift 2
+  env "$@" perf record -q -F 1000 -o "$work/t$name.data" "$shearbox" run "$config" --out "$work/out$name" --force \
+    --quiet --threads "$threads" "${extra[@]}" > "$work/log$name.txt" 2>&1 || { cat "$work/log$name.txt" >&2; exit 1; }
 }
+record() { record_as "$1" "$1"; }
 wall_time() { sed -n 's/.*"wall_time_s": \([0-9.e+-]*\).*/\1/p' "$work/out$1/summary.json"; }
 # "share<TAB>pid<TAB>symbol" for every sampled function of run $1.
 shares() {
@@ -107,8 +119,29 @@ awk -F'\t' -v t1="$t1" -v t2="$t2" -v top="$top" '
   }' "$work/s1.tsv" "$work/s2.tsv"
 echo
 
+# "pid<TAB>share<TAB>busy<TAB>wait" for each thread of run $1, thread 0 (the lowest pid) first.
+busy_of() {
+  awk -F'\t' '
+    { total[$2] += $1
+      if ($3 ~ /World::run$|solve_dashpots_implicit|sched_yield|^0x0000|gomp/) wait[$2] += $1 }
+    END { for (p in total) printf "%s\t%.1f\t%.1f\t%.1f\n", p, total[p], total[p] - wait[p], wait[p] }' "$work/s$1.tsv" |
+    sort -n
+}
+
 printf "%8s %8s %8s  %s\n" "share %" "busy %" "wait %" "thread of the two-thread run (by pid)"
-awk -F'\t' '
-  { total[$2] += $1
-    if ($3 ~ /World::run$|solve_dashpots_implicit|sched_yield|^0x0000|gomp/) wait[$2] += $1 }
-  END { for (p in total) printf "%8.1f %8.1f %8.1f  %s\n", total[p], total[p] - wait[p], wait[p], p }' "$work/s2.tsv"
+busy_of 2 | awk -F'\t' '{ printf "%8s %8s %8s  %s\n", $2, $3, $4, $1 }'
+[[ "$pinned" == 1 ]] || exit 0
+
+echo
+record_as a 2 OMP_PROC_BIND=true 'OMP_PLACES={0},{1}'
+record_as b 2 OMP_PROC_BIND=true 'OMP_PLACES={1},{0}'
+shares a > "$work/sa.tsv"
+shares b > "$work/sb.tsv"
+# Thread 1's busy samples over thread 0's.
+busy_ratio() { busy_of "$1" | awk -F'\t' 'NR == 1 { b0 = $3 } NR == 2 { b1 = $3 } END { printf "%.4f", b1 / b0 }'; }
+ra=$(busy_ratio a)
+rb=$(busy_ratio b)
+echo "pinned, thread 1 busy over thread 0: ${ra} with thread 1 on CPU 1 ($(wall_time a) s), ${rb} with it on CPU 0 ($(wall_time b) s)"
+awk -v a="$ra" -v b="$rb" 'BEGIN {
+  printf "thread 1 work over thread 0 work (W1/W0): %.3f\n", sqrt(a * b)
+  printf "CPU 1 time over CPU 0 time for the same work: %.3f\n", sqrt(a / b) }'
