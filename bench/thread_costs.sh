@@ -15,7 +15,8 @@
 # 1 has W1/W0 times thread 0's work and CPU 1 takes c times as long as CPU 0 for the same work,
 # thread 1 is busy r_a = c W1/W0 times as long as thread 0 in the first run and r_b = (W1/W0)/c in
 # the second, so W1/W0 = sqrt(r_a r_b) and c = sqrt(r_a / r_b). Thread 0's work includes the
-# step's serial part (thread 0 ends each step while thread 1 waits). This assumes that the CPUs'
+# serial parts of the steps and of the rebuilds (thread 1 waits through them), so W1/W0 is the
+# ratio of all the work, not of the regions' passes alone. This assumes that the CPUs'
 # speeds hold over both runs; on these VMs they drift within minutes (performance.md, session 25),
 # so take the figures of several sittings.
 #
