@@ -401,8 +401,10 @@ void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& c
     if (!threaded()) {
       step_passes(false);
       end_step();
+      const auto callbacks = std::chrono::steady_clock::now();
       if (each_thread) each_thread(0, false);
       after(k++);
+      callback_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - callbacks).count();
       continue;
     }
     bool leave = false;
@@ -420,6 +422,7 @@ void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& c
             error = std::current_exception();
           }
         }
+        const auto callbacks = std::chrono::steady_clock::now();  // read on thread 0 only
         if (each_thread) {
           // Called even after an error: the other thread may already be inside it, waiting.
           if (t < 2) each_thread(t, team);
@@ -429,6 +432,7 @@ void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& c
           try {
             if (!error) {
               after(k++);
+              callback_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - callbacks).count();
               leave = k == steps || rebuild_due() || !threaded();
               if (!leave) begin_step(complete(k));
             }

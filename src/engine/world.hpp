@@ -154,6 +154,10 @@ class World {
   // Wall-clock seconds this World (this copy, in this process) has spent rebuilding the lists:
   // where a fast bed's time goes besides the steps (docs/performance.md). Not saved in checkpoints.
   double rebuild_seconds() const { return rebuild_seconds_; }
+  // Wall-clock seconds run() has spent in its callbacks on thread 0 (`after` and `each_thread`:
+  // a scenario's probes, guards, recordings and checkpoints), the other thread waiting meanwhile.
+  // Not saved in checkpoints.
+  double callback_seconds() const { return callback_seconds_; }
 
   // State energies, J/m: kinetic (translation + spin), gravitational (relative to y = 0) and
   // elastic (springs at the current positions; a stretch not yet released by an opened contact
@@ -298,6 +302,7 @@ class World {
   double list_cpu_started_ = 0.0;  // the program's processor time then, s
   std::uint64_t list_first_step_ = 0;
   double rebuild_seconds_ = 0.0;
+  double callback_seconds_ = 0.0;
   Velocities vel_old_;  // v_n, for energy bookkeeping over the step
   // The implicit scheme's v_(n-1) while step n-1's finish is pending: its spring pass finishes
   // each pair first, which needs the starting velocities of the step it finishes (the explicit

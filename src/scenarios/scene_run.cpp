@@ -168,6 +168,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
       {"energy_budget", budget.summary(world)},
       {"wall_time_s", result.wall_time_s},
       {"neighbor_rebuild_wall_time_s", world.rebuild_seconds()},
+      {"recording_wall_time_s", world.callback_seconds()},
       {"particle_steps_per_second", result.particle_steps_per_second},
   };
   write_json_atomically(options.out / "summary.json", summary);

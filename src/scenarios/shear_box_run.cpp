@@ -350,6 +350,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       {"solver", solver_summary(world)},
       {"wall_time_s", result.wall_time_s},
       {"neighbor_rebuild_wall_time_s", world.rebuild_seconds()},
+      {"recording_wall_time_s", world.callback_seconds()},
       {"particle_steps_per_second", result.particle_steps_per_second},
   };
   write_json_atomically(options.out / "summary.json", summary);

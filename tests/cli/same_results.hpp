@@ -17,6 +17,7 @@ inline nlohmann::json without_timing(const std::filesystem::path& summary) {
   nlohmann::json j = nlohmann::json::parse(read_text(summary));
   j.erase("wall_time_s");
   j.erase("neighbor_rebuild_wall_time_s");
+  j.erase("recording_wall_time_s");
   j.erase("particle_steps_per_second");
   return j;
 }

@@ -2,10 +2,13 @@
 // the packing little, and the results are deterministic whatever the number of threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <chrono>
 #include <cstring>
 #include <numbers>
+#include <thread>
 #include <utility>
 #include <vector>
 #include <omp.h>
@@ -339,6 +342,41 @@ TEST(Determinism, RunWithEachThreadSumsThePartsOnTheirThreads) {
                    each_thread),
                Stop);
   EXPECT_EQ(calls, 43u);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+// World::callback_seconds(): the wall-clock time of run()'s callbacks (each_thread and after) is
+// counted once a step, on one thread or two, and the steps' own time is not.
+TEST(Determinism, RunTimesItsCallbacksOnce) {
+  using namespace std::chrono;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    World bed = random_bed(12000, 0.2, 0.12, 1e-4, 3);
+    const auto warm = steady_clock::now();
+    bed.run(20);
+    ASSERT_EQ(bed.threaded(), threads == 2);
+    // Each nap as long as two steps, so that the naps outweigh the steps (under the sanitizers too).
+    const auto nap_length = std::max<steady_clock::duration>(milliseconds(1), (steady_clock::now() - warm) / 10);
+    double own = 0.0;  // the callbacks' time on thread 0 by their own clock
+    auto nap = [&] {
+      const auto from = steady_clock::now();
+      std::this_thread::sleep_for(nap_length);
+      own += duration<double>(steady_clock::now() - from).count();
+    };
+    auto each_thread = [&](int t, bool) {
+      if (t == 0) nap();
+    };
+    const double before = bed.callback_seconds();
+    const auto start = steady_clock::now();
+    bed.run(20, [](std::uint64_t) { return false; }, [&](std::uint64_t) { nap(); }, each_thread);
+    const double elapsed = duration<double>(steady_clock::now() - start).count();
+    const double counted = bed.callback_seconds() - before;
+    EXPECT_GE(counted, own) << threads << " threads";
+    // Counted twice a step, or with the steps, it would exceed the naps by a quarter of the
+    // steps' time or more (the steps, the rebuilds and the waits are what elapsed holds besides).
+    EXPECT_LT(counted - own, 0.25 * (elapsed - own)) << threads << " threads";
+    EXPECT_GT(own, 0.25 * (elapsed - own)) << "the naps must outweigh a quarter of the steps for the bound to tell";
+  }
   omp_set_num_threads(omp_get_num_procs());
 }
 

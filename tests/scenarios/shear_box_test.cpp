@@ -149,9 +149,12 @@ TEST_F(ReducedShearBox, SummaryFindsACriticalFailure) {
   EXPECT_GT(s["critical_failure"]["drop_N_per_m"].get<double>(), 0.0);
   EXPECT_LE(s["critical_failure"]["shear_displacement_mm"].get<double>(), 1.0);
   EXPECT_GT(s["particle_steps_per_second"].get<double>(), 0.0);
-  // The rebuilds are timed within the run: some time, and less than the whole run's.
+  // The rebuilds and the recording are timed within the run, apart: some time each, and less
+  // than the whole run's together.
   EXPECT_GT(s["neighbor_rebuild_wall_time_s"].get<double>(), 0.0);
-  EXPECT_LT(s["neighbor_rebuild_wall_time_s"].get<double>(), s["wall_time_s"].get<double>());
+  EXPECT_GT(s["recording_wall_time_s"].get<double>(), 0.0);
+  EXPECT_LT(s["neighbor_rebuild_wall_time_s"].get<double>() + s["recording_wall_time_s"].get<double>(),
+            s["wall_time_s"].get<double>());
 }
 
 TEST(ReducedShearBoxConverged, MomentumBalanceAndEnergyBudgetsClose) {
