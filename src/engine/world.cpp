@@ -422,7 +422,8 @@ void World::run(std::uint64_t steps, const std::function<bool(std::uint64_t)>& c
             error = std::current_exception();
           }
         }
-        const auto callbacks = std::chrono::steady_clock::now();  // read on thread 0 only
+        // Thread 0 times the callbacks (callback_seconds_); thread 1 reads no clock.
+        const auto callbacks = t == 0 ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
         if (each_thread) {
           // Called even after an error: the other thread may already be inside it, waiting.
           if (t < 2) each_thread(t, team);
