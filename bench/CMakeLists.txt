@@ -12,6 +12,8 @@ endforeach()
 add_test(NAME bench_engine_smoke
          COMMAND engine_bench --benchmark_min_time=0.01)
 set_tests_properties(bench_engine_smoke PROPERTIES ENVIRONMENT "SHEARBOX_BENCH_GRAINS=300" TIMEOUT 300 LABELS bench)
+add_test(NAME bench_output_smoke COMMAND output_bench --benchmark_min_time=0.01)
+set_tests_properties(bench_output_smoke PROPERTIES ENVIRONMENT "SHEARBOX_BENCH_GRAINS=300" TIMEOUT 300 LABELS bench)
 add_test(NAME bench_scaling_smoke COMMAND scaling 300 5 5)
 add_test(NAME bench_scaling_smoke_explicit COMMAND scaling 300 5 5 explicit)
 set_tests_properties(bench_scaling_smoke_explicit PROPERTIES TIMEOUT 300 LABELS bench)
