@@ -2,8 +2,12 @@
 // files of text each, written on one thread while the other waits; docs/performance.md). The bed
 // is the engine benchmarks' (bench/lattice_bed.hpp) pressed together, so that every grain has its
 // contacts, as in the paper's box.
-//   BM_WriteSnapshot  the five files of one snapshot (grains, contacts, surface), into a folder
-//                     under the system's temporary directory; bytes per second are the files'.
+//   BM_FormatSnapshot the text of a snapshot's five files (grains, contacts, surface), all of it
+//                     or one of the two shares that a run's two threads format at once;
+//   BM_WriteSnapshot  the five files formatted and written, into a folder under the system's
+//                     temporary directory.
+// Bytes per second are the files'. The text's memory is kept from one snapshot to the next, as
+// the run keeps it.
 //   build/bench/bench/output_bench [--benchmark_min_time=0.5s]
 // SHEARBOX_BENCH_GRAINS=300 limits the bed to that many grains (the ctest smoke test).
 #include <benchmark/benchmark.h>
@@ -20,7 +24,7 @@ using namespace shearbox;
 
 namespace {
 
-void BM_WriteSnapshot(benchmark::State& state) {
+World pressed_bed(benchmark::State& state) {
   std::size_t n = std::size_t(state.range(0));
   if (const char* cap = std::getenv("SHEARBOX_BENCH_GRAINS")) n = std::min<std::size_t>(n, std::strtoull(cap, nullptr, 10));
   WorldSettings s;
@@ -28,14 +32,36 @@ void BM_WriteSnapshot(benchmark::State& state) {
   s.dt = 1e-4;
   World w = bench::lattice_bed(n, s);
   w.run(100);  // pressed together: every grain in contact
+  return w;
+}
+
+const SurfaceProfile kSurface{{0.0, 0.03}, {0.001, 0.031}};
+
+void BM_FormatSnapshot(benchmark::State& state) {
+  const World w = pressed_bed(state);
+  const auto share = SnapshotShare(state.range(1));
+  state.SetLabel(share == SnapshotShare::all ? "all" : share == SnapshotShare::first ? "first (CSV)" : "second (VTP)");
+  SnapshotText text;
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    format_snapshot(w, kSurface, SnapshotPaths{"snapshots", 0}, share, text);
+    bytes = text.grains_csv.size() + text.contacts_csv.size() + text.surface_csv.size() + text.grains_vtp.size() +
+            text.contacts_vtp.size();
+  }
+  state.SetBytesProcessed(std::int64_t(bytes) * std::int64_t(state.iterations()));
+}
+
+void BM_WriteSnapshot(benchmark::State& state) {
+  const World w = pressed_bed(state);
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("shearbox_output_bench_" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
-  const SurfaceProfile surface{{0.0, 0.03}, {0.001, 0.031}};
   const SnapshotPaths paths{folder, 0};
   std::uintmax_t bytes = 0;
+  SnapshotText text;  // kept from one snapshot to the next, as a run keeps it
   for (auto _ : state) {
-    write_snapshot(w, surface, paths);
+    format_snapshot(w, kSurface, paths, SnapshotShare::all, text);
+    write_snapshot_text(text, paths);
     state.PauseTiming();
     bytes = 0;
     for (const auto& f : std::filesystem::directory_iterator(folder)) bytes += f.file_size();
@@ -47,6 +73,11 @@ void BM_WriteSnapshot(benchmark::State& state) {
 
 }  // namespace
 
+BENCHMARK(BM_FormatSnapshot)
+    ->Args({3000, int(SnapshotShare::all)})
+    ->Args({3000, int(SnapshotShare::first)})
+    ->Args({3000, int(SnapshotShare::second)})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteSnapshot)->Arg(3000)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <utility>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
+
+#include "output/number_text.hpp"
 
 namespace shearbox {
 namespace {
@@ -47,36 +47,40 @@ std::string format_csv_header(std::span<const std::string> columns, std::string_
 
 std::string format_csv_row(std::span<const CsvValue> values, std::span<const std::string> columns,
                            std::string_view file) {
+  std::string line;
+  append_csv_row(line, values, columns, file);
+  return line;
+}
+
+void append_csv_row(std::string& text, std::span<const CsvValue> values, std::span<const std::string> columns,
+                    std::string_view file) {
   if (values.size() < columns.size())
     throw std::runtime_error(fmt::format("{}: row has {} values for {} columns: column '{}' has no value",
                                          file, values.size(), columns.size(), columns[values.size()]));
   if (values.size() > columns.size())
     throw std::runtime_error(fmt::format("{}: row has {} values for {} columns: extra value {}", file,
                                          values.size(), columns.size(), show(values[columns.size()])));
-  std::string line;
+  const std::size_t start = text.size();
+  auto refuse = [&](std::string message) {
+    text.resize(start);  // the text stays whole rows
+    throw std::runtime_error(std::move(message));
+  };
   for (std::size_t c = 0; c < values.size(); ++c) {
-    if (c) line += ',';
+    if (c) text += ',';
     const CsvValue& v = values[c];
     if (const double* d = std::get_if<double>(&v)) {
-      if (!std::isfinite(*d))
-        throw std::runtime_error(
-            fmt::format("{}: column '{}': value {} is not finite", file, columns[c], *d));
-      // fmt's default: the fewest digits that read back as the same double, exact as 17 digits
-      // are and, with the format compiled, written in a quarter of their time (docs/performance.md
-      // item 39).
-      fmt::format_to(std::back_inserter(line), FMT_COMPILE("{}"), *d);
+      if (!std::isfinite(*d)) refuse(fmt::format("{}: column '{}': value {} is not finite", file, columns[c], *d));
+      append_number(text, *d);
     } else if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) {
-      fmt::format_to(std::back_inserter(line), FMT_COMPILE("{}"), *i);
+      append_number(text, *i);
     } else {
       const std::string& s = std::get<std::string>(v);
       if (!plain(s))
-        throw std::runtime_error(fmt::format(
-            "{}: column '{}': value '{}' holds a comma, quote or line break", file, columns[c], s));
-      line += s;
+        refuse(fmt::format("{}: column '{}': value '{}' holds a comma, quote or line break", file, columns[c], s));
+      text += s;
     }
   }
-  line += '\n';
-  return line;
+  text += '\n';
 }
 
 CsvWriter::CsvWriter(std::filesystem::path path, std::vector<std::string> columns, CsvMode mode)

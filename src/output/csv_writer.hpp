@@ -20,6 +20,9 @@ using CsvValue = std::variant<double, std::int64_t, std::string>;
 // separator, quote or line break (the files are never quoted).
 std::string format_csv_row(std::span<const CsvValue> values, std::span<const std::string> columns,
                            std::string_view file);
+// The same line appended to `text`, which is left as it was when the row is refused.
+void append_csv_row(std::string& text, std::span<const CsvValue> values, std::span<const std::string> columns,
+                    std::string_view file);
 std::string format_csv_header(std::span<const std::string> columns, std::string_view file);
 
 enum class CsvMode {

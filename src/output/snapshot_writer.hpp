@@ -43,4 +43,18 @@ void write_contacts_vtp(const World& world, const std::filesystem::path& path);
 // All five files of one snapshot.
 void write_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths);
 
+// The same in two parts, so that the formatting, most of a snapshot's time, can be shared by two
+// threads while the writing stays on one: format_snapshot() builds the files' text (throwing, as
+// the writers above, on a value that cannot be written), write_snapshot_text() writes the five
+// files. A SnapshotText kept from one snapshot to the next reuses its strings' memory.
+struct SnapshotText {
+  std::string grains_csv, contacts_csv, surface_csv, grains_vtp, contacts_vtp;
+};
+// Which files one call formats: all, or one of two shares of about the same cost (the CSVs; the
+// VTP files).
+enum class SnapshotShare { all, first, second };
+void format_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths, SnapshotShare share,
+                     SnapshotText& text);
+void write_snapshot_text(const SnapshotText& text, const SnapshotPaths& paths);
+
 }  // namespace shearbox

@@ -288,6 +288,46 @@ TEST(SnapshotWriter, WriteSnapshotWritesAllFiveFiles) {
     EXPECT_TRUE(std::filesystem::exists(p)) << p;
 }
 
+// The run's two threads each format a share of a snapshot into text kept from the last one; the
+// files must be the writers' own, byte for byte.
+TEST(SnapshotWriter, SharesFormatTheWritersFilesIntoReusedText) {
+  TempDir dir;
+  const World world = small_world();
+  const SurfaceProfile surface{{0.1, 0.02}, {0.11, 0.021}};
+  std::filesystem::create_directories(dir / "one");
+  write_grains_csv(world, dir / "one" / "grains.csv");
+  write_contacts_csv(world, dir / "one" / "contacts.csv");
+  write_surface_csv(surface, dir / "one" / "surface.csv");
+  write_grains_vtp(world, dir / "one" / "grains.vtp");
+  write_contacts_vtp(world, dir / "one" / "contacts.vtp");
+  const std::string grains_csv = read_text(dir / "one" / "grains.csv"), contacts_csv = read_text(dir / "one" / "contacts.csv"),
+                    surface_csv = read_text(dir / "one" / "surface.csv"), grains_vtp = read_text(dir / "one" / "grains.vtp"),
+                    contacts_vtp = read_text(dir / "one" / "contacts.vtp");
+
+  const SnapshotPaths paths{dir.path(), 0};
+  SnapshotText text;
+  format_snapshot(world, surface, paths, SnapshotShare::first, text);
+  EXPECT_EQ(text.grains_csv, grains_csv);
+  EXPECT_EQ(text.contacts_csv, contacts_csv);
+  EXPECT_EQ(text.surface_csv, surface_csv);
+  EXPECT_TRUE(text.grains_vtp.empty() && text.contacts_vtp.empty()) << "the first share is the CSVs only";
+  format_snapshot(world, surface, paths, SnapshotShare::second, text);
+  EXPECT_EQ(text.grains_vtp, grains_vtp);
+  EXPECT_EQ(text.contacts_vtp, contacts_vtp);
+  EXPECT_EQ(text.grains_csv, grains_csv) << "the second share leaves the CSVs alone";
+
+  // Formatted again into the same text (the next snapshot): replaced, not appended to.
+  format_snapshot(world, surface, paths, SnapshotShare::all, text);
+  EXPECT_EQ(text.contacts_csv, contacts_csv);
+  EXPECT_EQ(text.contacts_vtp, contacts_vtp);
+  write_snapshot_text(text, paths);
+  EXPECT_EQ(read_text(paths.grains_csv()), grains_csv);
+  EXPECT_EQ(read_text(paths.contacts_csv()), contacts_csv);
+  EXPECT_EQ(read_text(paths.surface_csv()), surface_csv);
+  EXPECT_EQ(read_text(paths.grains_vtp()), grains_vtp);
+  EXPECT_EQ(read_text(paths.contacts_vtp()), contacts_vtp);
+}
+
 TEST(PvdCollection, ListsEveryFileAddedSoFar) {
   TempDir dir;
   std::filesystem::create_directories(dir / "snapshots");
