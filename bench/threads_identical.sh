@@ -15,7 +15,7 @@ explicit=(--set integrator.scheme=explicit --set integrator.stability_limit=warn
           --set output.interval=5e-4)
 status=0
 # run_both NAME CONFIG EXPECTED_CSV [OPTIONS...]: the configuration on 1 and on 2 threads, then
-# every CSV of the two runs compared byte for byte.
+# every CSV, VTP and PVD file of the two runs (the snapshots' folder too) compared byte for byte.
 run_both() {
   local name="$1" config="$2" expected="$3"
   shift 3
@@ -23,21 +23,22 @@ run_both() {
     "$shearbox" run "$config" --out "$work/$name-t$t" --force --quiet --threads "$t" "$@" \
       > "$work/$name-t$t.log" 2>&1 || { cat "$work/$name-t$t.log"; exit 1; }
   done
-  for f in "$work/$name-t1"/*.csv; do
-    local csv
-    csv="$(basename "$f")"
+  local csv
+  while read -r csv; do
+    local f="$work/$name-t1/$csv"
     if cmp -s "$f" "$work/$name-t2/$csv"; then
       echo "identical ($name): $csv ($(wc -l < "$f") lines)"
     else
       echo "DIFFERENT ($name): $csv with 1 and 2 threads"; cmp "$f" "$work/$name-t2/$csv" || true; status=1
     fi
-  done
+  done < <(cd "$work/$name-t1" && find . -type f \( -name '*.csv' -o -name '*.vtp' -o -name '*.pvd' \) | sort)
   [[ -f "$work/$name-t1/$expected" ]] || { echo "no $expected written ($name)"; status=1; }
 }
 run_both implicit "$here/threads-check.toml" trajectories.csv
 run_both explicit "$here/threads-check.toml" trajectories.csv "${explicit[@]}"
 # The paper's shear box, reduced to 1 200 grains (enough for two threads) and 0.2 mm of shear: its
-# probes also sum over the pairs and grains on both threads.
+# probes also sum over the pairs and grains on both threads, and the two threads format its
+# snapshots' files between them.
 run_both shear-box "$here/../configs/paper.toml" timeseries.csv \
   --set shear_box.grain_count=1200 --set shear_box.consolidation=0.1 --set shear_box.shear_distance=2e-4
 exit $status

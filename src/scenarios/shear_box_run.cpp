@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <map>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/parallel.hpp"
 #include "engine/world_state.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/csv_writer.hpp"
@@ -70,9 +73,30 @@ class SnapshotLog {
     }
   }
 
+  // A snapshot of `world` now, its formatting shared by two threads when the program has them.
   void write(const World& world, const ShearBoxSpec& spec, double displacement, const std::string& label) {
+    run_both(true, [&] { format_share(world, spec, 0, true); }, [&] { format_share(world, spec, 1, true); });
+    write_formatted(world, displacement, label);
+  }
+
+  // The same in two calls, for a step inside World::run: format_share() by each thread of the
+  // world's team in its each_thread (thread 0 the CSVs, thread 1 the VTP files; alone, all five),
+  // then write_formatted() in its after(). Thread 1 runs while thread 0 still ends the step, which
+  // moves the walls: its share reads no wall.
+  void format_share(const World& world, const ShearBoxSpec& spec, int thread, bool team) {
+    try {
+      const SnapshotShare share = !team ? SnapshotShare::all : thread == 0 ? SnapshotShare::first : SnapshotShare::second;
+      const SurfaceProfile surface = share == SnapshotShare::second ? SurfaceProfile{} : surface_profile(world, spec);
+      format_snapshot(world, surface, SnapshotPaths{folder_, next_}, share, text_);
+    } catch (...) {
+      error_[thread] = std::current_exception();  // each_thread must not throw: write_formatted() does
+    }
+  }
+  void write_formatted(const World& world, double displacement, const std::string& label) {
+    for (std::exception_ptr& e : error_)
+      if (e) std::rethrow_exception(std::exchange(e, nullptr));
     const SnapshotPaths paths{folder_, next_};
-    write_snapshot(world, surface_profile(world, spec), paths);
+    write_snapshot_text(text_, paths);
     index_.row({std::int64_t(next_), world.time(), displacement * 1e3, label});
     grains_.add(world.time(), paths.grains_vtp());
     contacts_.add(world.time(), paths.contacts_vtp());
@@ -84,6 +108,8 @@ class SnapshotLog {
   CsvWriter index_;
   PvdCollection grains_, contacts_;
   int next_ = 0;
+  SnapshotText text_;  // its memory reused by every snapshot: fresh pages cost as much as the digits
+  std::exception_ptr error_[2];
 };
 
 std::string displacement_label(double d) {
@@ -275,17 +301,25 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       results.add(d, probes.last_stresses());
     }
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
-      snapshots.write(world, spec, shear_displacement(), it->second);
+      snapshots.write_formatted(world, shear_displacement(), it->second);
     progress.update("shear", world.time(), step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
     if (boundary(k)) at_record(shear_index, k, true);
     if (k < shear_steps) lid.drive(world, hold_stress);  // for the next step
   };
+  // Called on thread 0 before each step; it also tells the team whether to format a snapshot of
+  // the step's end (the team barrier that begins the step orders this write before their reads).
+  bool snapshot_now = false;
   auto complete = [&](std::uint64_t r) {
     const std::uint64_t k = k0 + r + 1;
-    return boundary(k) || snapshot_steps.count(k) > 0;
+    snapshot_now = snapshot_steps.count(k) > 0;
+    return boundary(k) || snapshot_now;
+  };
+  auto shear_part = [&](int thread, bool team) {
+    probes.sum_part(world, thread, team);
+    if (snapshot_now) snapshots.format_share(world, spec, thread, team);
   };
   if (k0 < shear_steps) lid.drive(world, hold_stress);
-  world.run(shear_steps - k0, complete, after, sum_part);
+  world.run(shear_steps - k0, complete, after, shear_part);
   progress.finish();
   probes.budget().end_stage(world);
 
