@@ -12,18 +12,9 @@ void FailureTracker::add(double displacement, double upper_sum, const World& wor
   // Keep a state every `spacing` of shear, for as long back as a peak can still win.
   const bool keep = last_kept_ < 0.0 || displacement - last_kept_ >= spacing_ * (1.0 - 1e-6);
   if (keep) {
-    std::shared_ptr<World> state = std::move(spare_);
-    if (state) {
-      *state = world;  // into the spare's arrays, which keep their capacity
-    } else {
-      state = std::make_shared<World>(world);
-    }
-    recent_.emplace_back(displacement, std::move(state));
+    recent_.emplace_back(displacement, world);
     last_kept_ = displacement;
-    while (!recent_.empty() && recent_.front().first < displacement - window_ - halfwidth_ - spacing_) {
-      if (recent_.front().second.use_count() == 1) spare_ = std::move(recent_.front().second);
-      recent_.pop_front();
-    }
+    while (!recent_.empty() && recent_.front().first < displacement - window_ - halfwidth_ - spacing_) recent_.pop_front();
   }
   if (x_.size() < 2) return;
   const Drop d = largest_drop(x_, y_, window_);
@@ -35,7 +26,7 @@ void FailureTracker::add(double displacement, double upper_sum, const World& wor
     for (const auto& [x, w] : recent_)
       if (std::abs(x - f) <= halfwidth_ * (1.0 + 1e-6)) dense_.emplace(x, w);
   } else if (keep && displacement - f <= halfwidth_ * (1.0 + 1e-6)) {
-    dense_.emplace(displacement, recent_.back().second);  // the state just kept
+    dense_.emplace(displacement, world);
   }
   best_ = d;
 }
@@ -52,12 +43,12 @@ void FailureTracker::save(ByteWriter& out) const {
   out.put(std::uint64_t(recent_.size()));
   for (const auto& [d, w] : recent_) {
     out.put(d);
-    save_world_state(out, *w);
+    save_world_state(out, w);
   }
   out.put(std::uint64_t(dense_.size()));
   for (const auto& [d, w] : dense_) {
     out.put(d);
-    save_world_state(out, *w);
+    save_world_state(out, w);
   }
 }
 
@@ -72,17 +63,15 @@ void FailureTracker::load(ByteReader& in, const World& like) {
   last_kept_ = in.get<double>();
   recent_.clear();
   dense_.clear();
-  spare_.reset();
   for (auto n = in.get<std::uint64_t>(); n > 0; --n) {
     const double d = in.get<double>();
-    auto w = std::make_shared<World>(like);
-    load_world_state(in, *w);
-    recent_.emplace_back(d, std::move(w));
+    recent_.emplace_back(d, like);
+    load_world_state(in, recent_.back().second);
   }
   for (auto n = in.get<std::uint64_t>(); n > 0; --n) {
     const double d = in.get<double>();
-    auto w = std::make_shared<World>(like);
-    load_world_state(in, *w);
+    World w = like;
+    load_world_state(in, w);
     dense_.emplace(d, std::move(w));
   }
 }

@@ -5,7 +5,6 @@
 // snapshots from f - halfwidth to f + halfwidth exist for whichever peak wins in the end.
 #include <deque>
 #include <map>
-#include <memory>
 #include <vector>
 
 #include "engine/byte_stream.hpp"
@@ -26,7 +25,7 @@ class FailureTracker {
   const Drop& best() const { return best_; }
   double displacement() const { return found() ? x_[best_.peak_index] : 0.0; }
   // The kept states around the best peak, by displacement (m).
-  const std::map<double, std::shared_ptr<const World>>& dense_states() const { return dense_; }
+  const std::map<double, World>& dense_states() const { return dense_; }
 
   // Checkpoints: the series, the best drop and the kept states (engine/world_state.hpp); `like`
   // is a World of the same configuration that the kept states are loaded into copies of.
@@ -37,13 +36,8 @@ class FailureTracker {
   double window_, halfwidth_, spacing_;
   std::vector<double> x_, y_;
   Drop best_{};
-  // A state is copied once, when it is kept, and shared by the ring buffer and the dense set (a
-  // new leader takes its states from the ring buffer without copying them). The oldest state
-  // that leaves the ring buffer unshared is the spare that the next kept state is copied into,
-  // so that its memory is reused instead of freed and faulted in afresh.
-  std::deque<std::pair<double, std::shared_ptr<World>>> recent_;
-  std::map<double, std::shared_ptr<const World>> dense_;
-  std::shared_ptr<World> spare_;
+  std::deque<std::pair<double, World>> recent_;
+  std::map<double, World> dense_;
   double last_kept_ = -1.0;
 };
 

@@ -326,7 +326,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   // The critical failure and the dense snapshots around it.
   nlohmann::json critical = nullptr;
   if (failure.found()) {
-    for (const auto& [d, state] : failure.dense_states()) snapshots.write(*state, spec, d, "failure");
+    for (const auto& [d, state] : failure.dense_states()) snapshots.write(state, spec, d, "failure");
     const double f = failure.displacement();
     // Where: the fast grains' centroid in the rows just after the peak, while the sum drops.
     Vec2 where{};

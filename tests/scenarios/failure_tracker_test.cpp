@@ -1,6 +1,5 @@
 // The failure tracker's kept states: the dense set around the winning peak must hold, for each of
-// its displacements, the state the run had there, however the states are shared and their memory
-// reused (scenarios/failure_tracker.hpp).
+// its displacements, the state the run had there (scenarios/failure_tracker.hpp).
 #include "scenarios/failure_tracker.hpp"
 
 #include <gtest/gtest.h>
@@ -58,8 +57,8 @@ TEST(FailureTracker, DenseStatesAreTheRunsOwnAroundTheWinningPeak) {
   for (const auto& [x, state] : tracker.dense_states()) {
     const long row = std::lround(x / 0.01);
     rows.push_back(row);
-    EXPECT_EQ(state->time(), truth[row].time) << "row " << row;
-    EXPECT_EQ(state->grains().pos[0].y, truth[row].height) << "row " << row;
+    EXPECT_EQ(state.time(), truth[row].time) << "row " << row;
+    EXPECT_EQ(state.grains().pos[0].y, truth[row].height) << "row " << row;
   }
   EXPECT_EQ(rows, (std::vector<long>{66, 68, 70, 72, 74}));
 }
@@ -90,8 +89,8 @@ TEST(FailureTracker, SavedAndLoadedGoesOnAsBefore) {
   for (auto a = resumed.dense_states().begin(), b = straight.dense_states().begin(); a != resumed.dense_states().end();
        ++a, ++b) {
     EXPECT_EQ(a->first, b->first);
-    EXPECT_EQ(a->second->time(), b->second->time());
-    EXPECT_EQ(a->second->grains().pos[0].y, b->second->grains().pos[0].y);
+    EXPECT_EQ(a->second.time(), b->second.time());
+    EXPECT_EQ(a->second.grains().pos[0].y, b->second.grains().pos[0].y);
   }
 }
 
