@@ -63,9 +63,10 @@ int command_run(const CommandOptions& o) {
   run.force = o.force;
   run.quiet = o.quiet;
   const RunResult r = shear_box ? run_shear_box(box, run) : run_scene(scene, run);
-  std::printf("%s: %llu steps of %zu grains in %.2f s (%.3g particle-steps/s)\nresults: %s\n", scene.name.c_str(),
-              static_cast<unsigned long long>(r.steps), scene.grains.size(), r.wall_time_s, r.particle_steps_per_second,
-              r.out.string().c_str());
+  std::printf("%s: %llu steps of %zu grains in %.2f s (%.3g particle-steps/s; neighbour rebuilds %.2f s, "
+              "recording %.2f s)\nresults: %s\n",
+              scene.name.c_str(), static_cast<unsigned long long>(r.steps), scene.grains.size(), r.wall_time_s,
+              r.particle_steps_per_second, r.rebuild_wall_time_s, r.recording_wall_time_s, r.out.string().c_str());
   return 0;
 }
 

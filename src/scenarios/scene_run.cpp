@@ -148,6 +148,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
   result.steps = step;
   result.wall_time_s = progress.elapsed_s();
   result.particle_steps_per_second = result.wall_time_s > 0 ? double(step) * double(world.grains().size()) / result.wall_time_s : 0.0;
+  result.rebuild_wall_time_s = world.rebuild_seconds();
+  result.recording_wall_time_s = world.callback_seconds();
   nlohmann::json summary{
       {"config", scene.name},
       {"source", scene.source.string()},
@@ -167,8 +169,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
       {"solver", solver_summary(world)},
       {"energy_budget", budget.summary(world)},
       {"wall_time_s", result.wall_time_s},
-      {"neighbor_rebuild_wall_time_s", world.rebuild_seconds()},
-      {"recording_wall_time_s", world.callback_seconds()},
+      {"neighbor_rebuild_wall_time_s", result.rebuild_wall_time_s},
+      {"recording_wall_time_s", result.recording_wall_time_s},
       {"particle_steps_per_second", result.particle_steps_per_second},
   };
   write_json_atomically(options.out / "summary.json", summary);

@@ -19,6 +19,10 @@ struct RunResult {
   std::uint64_t steps = 0;
   double wall_time_s = 0.0;
   double particle_steps_per_second = 0.0;
+  // Of the wall time: the neighbour rebuilds, and the recording between the steps (summary.json's
+  // neighbor_rebuild_wall_time_s and recording_wall_time_s).
+  double rebuild_wall_time_s = 0.0;
+  double recording_wall_time_s = 0.0;
 };
 
 class ByteReader;

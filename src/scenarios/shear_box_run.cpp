@@ -352,6 +352,8 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   result.wall_time_s = progress.elapsed_s();
   result.particle_steps_per_second =
       result.wall_time_s > 0 ? double(result.steps) * double(world.grains().size()) / result.wall_time_s : 0.0;
+  result.rebuild_wall_time_s = world.rebuild_seconds();
+  result.recording_wall_time_s = world.callback_seconds();
   nlohmann::json walls = nlohmann::json::array();
   for (std::size_t w = 0; w < scene.walls.size(); ++w)
     walls.push_back({{"name", scene.walls[w].name}, {"index", w}, {"body", scene.wall_body[w]}});
@@ -383,8 +385,8 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
                      {"within_limit", stability.stable}}},
       {"solver", solver_summary(world)},
       {"wall_time_s", result.wall_time_s},
-      {"neighbor_rebuild_wall_time_s", world.rebuild_seconds()},
-      {"recording_wall_time_s", world.callback_seconds()},
+      {"neighbor_rebuild_wall_time_s", result.rebuild_wall_time_s},
+      {"recording_wall_time_s", result.recording_wall_time_s},
       {"particle_steps_per_second", result.particle_steps_per_second},
   };
   write_json_atomically(options.out / "summary.json", summary);

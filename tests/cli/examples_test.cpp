@@ -1,6 +1,9 @@
 // The examples of examples/ run through the program and show what their comments promise.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 #include "scenarios/csv_table.hpp"
@@ -44,6 +47,29 @@ TEST(Examples, SettlingBedRestsOnItsWalls) {
                            std::stod(t.text.at("right_fy_N_per_m")[last]));
   const double weight = 300 * 1607.0 * std::numbers::pi * 0.25e-6 * 9.81;
   EXPECT_NEAR(carried, weight, 0.01 * weight);
+}
+
+// The closing line tells where the wall time went, as summary.json does: the rebuilds and the
+// recording, each a part of the whole.
+TEST(Examples, ClosingLineSplitsTheWallTimeAsTheSummary) {
+  CliTempDir dir;
+  const ProgramResult r = run_program({"run", example("settling-bed.toml"), "--out", (dir / "out").string(), "--quiet"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::size_t at = r.output.find(" in ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  double wall = -1, rate = -1, rebuilds = -1, recording = -1;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + at, " in %lf s (%lf particle-steps/s; neighbour rebuilds %lf s, recording %lf s)",
+                        &wall, &rate, &rebuilds, &recording),
+            4)
+      << r.output;
+  const auto summary = nlohmann::json::parse(read_text(dir / "out/summary.json"));
+  EXPECT_NEAR(wall, summary["wall_time_s"].get<double>(), 0.005 + 1e-9);
+  EXPECT_NEAR(rebuilds, summary["neighbor_rebuild_wall_time_s"].get<double>(), 0.005 + 1e-9);
+  EXPECT_NEAR(recording, summary["recording_wall_time_s"].get<double>(), 0.005 + 1e-9);
+  EXPECT_GT(summary["neighbor_rebuild_wall_time_s"].get<double>(), 0.0);
+  EXPECT_GT(summary["recording_wall_time_s"].get<double>(), 0.0);
+  EXPECT_LT(summary["neighbor_rebuild_wall_time_s"].get<double>() + summary["recording_wall_time_s"].get<double>(),
+            summary["wall_time_s"].get<double>());
 }
 
 }  // namespace
