@@ -4,8 +4,8 @@
 // contacts, as in the paper's box.
 //   BM_FormatSnapshot the text of a snapshot's five files (grains, contacts, surface), all of it
 //                     or one of the two shares that a run's two threads format at once;
-//   BM_WriteSnapshot  the five files formatted and written, into a folder under the system's
-//                     temporary directory.
+//   BM_WriteSnapshot  the five files captured from the world, formatted and written, into a
+//                     folder under the system's temporary directory.
 // Bytes per second are the files'. The text's memory is kept from one snapshot to the next, as
 // the run keeps it.
 //   build/bench/bench/output_bench [--benchmark_min_time=0.5s]
@@ -35,16 +35,22 @@ World pressed_bed(benchmark::State& state) {
   return w;
 }
 
-const SurfaceProfile kSurface{{0.0, 0.03}, {0.001, 0.031}};
+// The bed's state as a snapshot writes it, with a made-up surface.
+SnapshotState captured(const World& w) {
+  SnapshotState state;
+  capture_snapshot(w, state);
+  state.surface = {{0.0, 0.03}, {0.001, 0.031}};
+  return state;
+}
 
 void BM_FormatSnapshot(benchmark::State& state) {
-  const World w = pressed_bed(state);
+  const SnapshotState snapshot = captured(pressed_bed(state));
   const auto share = SnapshotShare(state.range(1));
   state.SetLabel(share == SnapshotShare::all ? "all" : share == SnapshotShare::first ? "first (CSV)" : "second (VTP)");
   SnapshotText text;
   std::size_t bytes = 0;
   for (auto _ : state) {
-    format_snapshot(w, kSurface, SnapshotPaths{"snapshots", 0}, share, text);
+    format_snapshot(snapshot, SnapshotPaths{"snapshots", 0}, share, text);
     bytes = text.grains_csv.size() + text.contacts_csv.size() + text.surface_csv.size() + text.grains_vtp.size() +
             text.contacts_vtp.size();
   }
@@ -58,9 +64,12 @@ void BM_WriteSnapshot(benchmark::State& state) {
   std::filesystem::create_directories(folder);
   const SnapshotPaths paths{folder, 0};
   std::uintmax_t bytes = 0;
-  SnapshotText text;  // kept from one snapshot to the next, as a run keeps it
+  SnapshotState snapshot;  // both kept from one snapshot to the next, as a run keeps them
+  SnapshotText text;
   for (auto _ : state) {
-    format_snapshot(w, kSurface, paths, SnapshotShare::all, text);
+    capture_snapshot(w, snapshot);
+    snapshot.surface = {{0.0, 0.03}, {0.001, 0.031}};
+    format_snapshot(snapshot, paths, SnapshotShare::all, text);
     write_snapshot_text(text, paths);
     state.PauseTiming();
     bytes = 0;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
-#include <numeric>
+#include <utility>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,13 +15,6 @@
 
 namespace shearbox {
 namespace {
-
-std::vector<std::size_t> indices_by_id(const Grains& g) {
-  std::vector<std::size_t> order(g.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return g.id[a] < g.id[b]; });
-  return order;
-}
 
 // A CSV built in memory, so that the file appears whole through write_file_atomically. It is
 // built into the caller's string, whose capacity a series of snapshots reuses (a fresh megabyte a
@@ -101,41 +94,17 @@ class VtpText {
   std::string file_;
 };
 
-// The active entries of a contact set, in its order.
-std::vector<std::size_t> active_contacts(const ContactSet& set) {
-  std::vector<std::size_t> active;
-  for (std::size_t k = 0; k < set.size(); ++k)
-    if (set.active[k]) active.push_back(k);
-  return active;
-}
-
-void format_grains_csv(const World& world, const std::filesystem::path& path, std::string& text) {
-  const Grains& g = world.grains();
+void format_grains_csv(const SnapshotState& state, const std::filesystem::path& path, std::string& text) {
   CsvText csv(text, path, {"id", "x_m", "y_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s", "radius_m", "layer"});
-  for (std::size_t i : indices_by_id(g)) {
-    csv.row({std::int64_t{g.id[i]}, g.pos[i].x, g.pos[i].y, g.vel[i].vx, g.vel[i].vy, g.vel[i].w,
-             g.radius[i], std::int64_t{g.tag[i]}});
-  }
+  for (const SnapshotState::Grain& g : state.grains) csv.row({g.id, g.x, g.y, g.vx, g.vy, g.spin, g.radius, g.layer});
 }
 
-void format_contacts_csv(const World& world, const std::filesystem::path& path, std::string& text) {
-  const Grains& g = world.grains();
+void format_contacts_csv(const SnapshotState& state, const std::filesystem::path& path, std::string& text) {
   CsvText csv(text, path, {"kind", "i", "j", "x_m", "y_m", "nx", "ny", "fn_N_per_m", "ft_N_per_m",
                            "fx_N_per_m", "fy_N_per_m"});
-  const ContactSet& pairs = world.pairs();
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    if (!pairs.active[k]) continue;
-    const Vec2 p = world.pair_point(k), f = world.pair_force(k);
-    csv.row({std::string("grain"), std::int64_t{g.id[pairs.first[k]]}, std::int64_t{g.id[pairs.second[k]]},
-             p.x, p.y, pairs.nx[k], pairs.ny[k], pairs.fn(k), pairs.ft(k), f.x, f.y});
-  }
-  const ContactSet& walls = world.wall_contacts();
-  for (std::size_t k = 0; k < walls.size(); ++k) {
-    if (!walls.active[k]) continue;
-    const Vec2 p = world.wall_contact_point(k), f = world.wall_contact_force(k);
-    csv.row({std::string("wall"), std::int64_t{g.id[walls.first[k]]}, std::int64_t{walls.second[k]},
-             p.x, p.y, walls.nx[k], walls.ny[k], walls.fn(k), walls.ft(k), f.x, f.y});
-  }
+  for (const auto& [contacts, kind] : {std::pair{&state.pairs, "grain"}, std::pair{&state.walls, "wall"}})
+    for (const SnapshotState::Contact& c : *contacts)
+      csv.row({std::string(kind), c.i, c.j, c.x, c.y, c.nx, c.ny, c.fn, c.ft, c.fx, c.fy});
 }
 
 void format_surface_csv(const SurfaceProfile& surface, const std::filesystem::path& path, std::string& text) {
@@ -143,25 +112,23 @@ void format_surface_csv(const SurfaceProfile& surface, const std::filesystem::pa
   for (const auto& [x, y] : surface) csv.row({x, y});
 }
 
-void format_grains_vtp(const World& world, const std::filesystem::path& path, std::string& text) {
-  const Grains& g = world.grains();
-  const std::vector<std::size_t> order = indices_by_id(g);
-  const std::size_t n = order.size();
-  // Three components a point or vector, z = 0.
-  auto xyz = [&](auto get) {
-    return [&, get](std::size_t k) { return k % 3 == 2 ? 0.0 : get(order[k / 3], k % 3); };
-  };
+// Three components a point or vector, z = 0.
+double xyz(std::size_t k, double x, double y) { return k % 3 == 0 ? x : k % 3 == 1 ? y : 0.0; }
+
+void format_grains_vtp(const SnapshotState& state, const std::filesystem::path& path, std::string& text) {
+  const std::vector<SnapshotState::Grain>& g = state.grains;
+  const std::size_t n = g.size();
   VtpText vtp(text, path);
   vtp.open(n, n, 0);
   vtp.section("PointData Scalars=\"radius_m\" Vectors=\"velocity_m_per_s\"");
-  vtp.integers("id", n, [&](std::size_t k) { return g.id[order[k]]; });
-  vtp.doubles("radius_m", 1, n, [&](std::size_t k) { return g.radius[order[k]]; });
-  vtp.doubles("velocity_m_per_s", 3, n, xyz([&](std::size_t i, std::size_t c) { return c ? g.vel[i].vy : g.vel[i].vx; }));
-  vtp.doubles("spin_rad_per_s", 1, n, [&](std::size_t k) { return g.vel[order[k]].w; });
-  vtp.integers("layer", n, [&](std::size_t k) { return g.tag[order[k]]; });
+  vtp.integers("id", n, [&](std::size_t k) { return g[k].id; });
+  vtp.doubles("radius_m", 1, n, [&](std::size_t k) { return g[k].radius; });
+  vtp.doubles("velocity_m_per_s", 3, n, [&](std::size_t k) { return xyz(k, g[k / 3].vx, g[k / 3].vy); });
+  vtp.doubles("spin_rad_per_s", 1, n, [&](std::size_t k) { return g[k].spin; });
+  vtp.integers("layer", n, [&](std::size_t k) { return g[k].layer; });
   vtp.end_section("PointData");
   vtp.section("Points");
-  vtp.doubles("", 3, n, xyz([&](std::size_t i, std::size_t c) { return c ? g.pos[i].y : g.pos[i].x; }));
+  vtp.doubles("", 3, n, [&](std::size_t k) { return xyz(k, g[k / 3].x, g[k / 3].y); });
   vtp.end_section("Points");
   vtp.section("Verts");
   vtp.integers("connectivity", n, [](std::size_t k) { return k; });
@@ -170,26 +137,22 @@ void format_grains_vtp(const World& world, const std::filesystem::path& path, st
   vtp.close();
 }
 
-void format_contacts_vtp(const World& world, const std::filesystem::path& path, std::string& text) {
-  const Grains& g = world.grains();
-  const ContactSet& pairs = world.pairs();
-  const std::vector<std::size_t> active = active_contacts(pairs);
-  const std::size_t lines = active.size();
-  auto vector3 = [&](std::size_t k, Vec2 v) { return k % 3 == 0 ? v.x : k % 3 == 1 ? v.y : 0.0; };
+void format_contacts_vtp(const SnapshotState& state, const std::filesystem::path& path, std::string& text) {
+  const std::vector<SnapshotState::Contact>& c = state.pairs;
+  const std::size_t lines = c.size();
   VtpText vtp(text, path);
   vtp.open(2 * lines, 0, lines);
   vtp.section("CellData Scalars=\"force_magnitude_N_per_m\" Vectors=\"force_N_per_m\"");
-  vtp.doubles("fn_N_per_m", 1, lines, [&](std::size_t k) { return pairs.fn(active[k]); });
-  vtp.doubles("ft_N_per_m", 1, lines, [&](std::size_t k) { return pairs.ft(active[k]); });
-  vtp.doubles("force_N_per_m", 3, lines, [&](std::size_t k) { return vector3(k, world.pair_force(active[k / 3])); });
-  vtp.doubles("force_magnitude_N_per_m", 1, lines, [&](std::size_t k) { return length(world.pair_force(active[k])); });
+  vtp.doubles("fn_N_per_m", 1, lines, [&](std::size_t k) { return c[k].fn; });
+  vtp.doubles("ft_N_per_m", 1, lines, [&](std::size_t k) { return c[k].ft; });
+  vtp.doubles("force_N_per_m", 3, lines, [&](std::size_t k) { return xyz(k, c[k / 3].fx, c[k / 3].fy); });
+  vtp.doubles("force_magnitude_N_per_m", 1, lines, [&](std::size_t k) { return length(Vec2{c[k].fx, c[k].fy}); });
   vtp.end_section("CellData");
   vtp.section("Points");
   // Each line's two points, its grains' centres.
   vtp.doubles("", 3, 2 * lines, [&](std::size_t k) {
-    const std::size_t c = active[k / 6];
-    const Position& p = g.pos[k % 6 < 3 ? pairs.first[c] : pairs.second[c]];
-    return vector3(k % 3, {p.x, p.y});
+    const SnapshotState::Contact& line = c[k / 6];
+    return k % 6 < 3 ? xyz(k, line.xi, line.yi) : xyz(k, line.xj, line.yj);
   });
   vtp.end_section("Points");
   vtp.section("Lines");
@@ -206,16 +169,27 @@ std::string SnapshotPaths::name(std::string_view kind, std::string_view extensio
   return fmt::format("{}_{:04d}.{}", kind, index, extension);
 }
 
-void write_grains_csv(const World& world, const std::filesystem::path& path) {
+namespace {
+
+// The writers of one file from a World: the state captured, its text formatted, written whole.
+template <class Format>
+void write_from_world(const World& world, const std::filesystem::path& path, Format&& format) {
+  SnapshotState state;
+  capture_snapshot(world, state);
   std::string text;
-  format_grains_csv(world, path, text);
+  format(state, path, text);
   write_file_atomically(path, text, Durability::whole);
 }
 
+}  // namespace
+
+void write_grains_csv(const World& world, const std::filesystem::path& path) { write_from_world(world, path, format_grains_csv); }
 void write_contacts_csv(const World& world, const std::filesystem::path& path) {
-  std::string text;
-  format_contacts_csv(world, path, text);
-  write_file_atomically(path, text, Durability::whole);
+  write_from_world(world, path, format_contacts_csv);
+}
+void write_grains_vtp(const World& world, const std::filesystem::path& path) { write_from_world(world, path, format_grains_vtp); }
+void write_contacts_vtp(const World& world, const std::filesystem::path& path) {
+  write_from_world(world, path, format_contacts_vtp);
 }
 
 void write_surface_csv(const SurfaceProfile& surface, const std::filesystem::path& path) {
@@ -224,28 +198,15 @@ void write_surface_csv(const SurfaceProfile& surface, const std::filesystem::pat
   write_file_atomically(path, text, Durability::whole);
 }
 
-void write_grains_vtp(const World& world, const std::filesystem::path& path) {
-  std::string text;
-  format_grains_vtp(world, path, text);
-  write_file_atomically(path, text, Durability::whole);
-}
-
-void write_contacts_vtp(const World& world, const std::filesystem::path& path) {
-  std::string text;
-  format_contacts_vtp(world, path, text);
-  write_file_atomically(path, text, Durability::whole);
-}
-
-void format_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths, SnapshotShare share,
-                     SnapshotText& text) {
+void format_snapshot(const SnapshotState& state, const SnapshotPaths& paths, SnapshotShare share, SnapshotText& text) {
   if (share != SnapshotShare::second) {
-    format_contacts_csv(world, paths.contacts_csv(), text.contacts_csv);
-    format_grains_csv(world, paths.grains_csv(), text.grains_csv);
-    format_surface_csv(surface, paths.surface_csv(), text.surface_csv);
+    format_contacts_csv(state, paths.contacts_csv(), text.contacts_csv);
+    format_grains_csv(state, paths.grains_csv(), text.grains_csv);
+    format_surface_csv(state.surface, paths.surface_csv(), text.surface_csv);
   }
   if (share != SnapshotShare::first) {
-    format_contacts_vtp(world, paths.contacts_vtp(), text.contacts_vtp);
-    format_grains_vtp(world, paths.grains_vtp(), text.grains_vtp);
+    format_contacts_vtp(state, paths.contacts_vtp(), text.contacts_vtp);
+    format_grains_vtp(state, paths.grains_vtp(), text.grains_vtp);
   }
 }
 
@@ -258,8 +219,11 @@ void write_snapshot_text(const SnapshotText& text, const SnapshotPaths& paths) {
 }
 
 void write_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths) {
+  SnapshotState state;
+  capture_snapshot(world, state);
+  state.surface = surface;
   SnapshotText text;
-  format_snapshot(world, surface, paths, SnapshotShare::all, text);
+  format_snapshot(state, paths, SnapshotShare::all, text);
   write_snapshot_text(text, paths);
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/world.hpp"
+#include "output/snapshot_state.hpp"
 
 namespace shearbox {
 
@@ -26,9 +27,6 @@ struct SnapshotPaths {
   std::filesystem::path contacts_vtp() const { return folder / name("contacts", "vtp"); }
 };
 
-// (x, surface y) per column, m.
-using SurfaceProfile = std::vector<std::pair<double, double>>;
-
 // Grains in id order, whatever order the engine keeps them in; `layer` is grains.tag.
 void write_grains_csv(const World& world, const std::filesystem::path& path);
 // Active grain-grain contacts (kind "grain"), then active wall contacts (kind "wall", j the wall
@@ -43,18 +41,18 @@ void write_contacts_vtp(const World& world, const std::filesystem::path& path);
 // All five files of one snapshot.
 void write_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths);
 
-// The same in two parts, so that the formatting, most of a snapshot's time, can be shared by two
-// threads while the writing stays on one: format_snapshot() builds the files' text (throwing, as
-// the writers above, on a value that cannot be written), write_snapshot_text() writes the five
-// files. A SnapshotText kept from one snapshot to the next reuses its strings' memory.
+// The same in parts, so that a state can be kept and written later (output/snapshot_state.hpp),
+// and the formatting, most of a snapshot's time, shared by two threads while the writing stays on
+// one: format_snapshot() builds the files' text from a captured state (throwing, as the writers
+// above, on a value that cannot be written), write_snapshot_text() writes the five files. A
+// SnapshotText kept from one snapshot to the next reuses its strings' memory.
 struct SnapshotText {
   std::string grains_csv, contacts_csv, surface_csv, grains_vtp, contacts_vtp;
 };
 // Which files one call formats: all, or one of two shares of about the same cost (the CSVs; the
 // VTP files).
 enum class SnapshotShare { all, first, second };
-void format_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths, SnapshotShare share,
-                     SnapshotText& text);
+void format_snapshot(const SnapshotState& state, const SnapshotPaths& paths, SnapshotShare share, SnapshotText& text);
 void write_snapshot_text(const SnapshotText& text, const SnapshotPaths& paths);
 
 }  // namespace shearbox

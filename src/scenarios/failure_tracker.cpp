@@ -2,17 +2,17 @@
 
 #include <cmath>
 
-#include "engine/world_state.hpp"
 
 namespace shearbox {
 
-void FailureTracker::add(double displacement, double upper_sum, const World& world) {
+void FailureTracker::add(double displacement, double upper_sum, const std::function<void(SnapshotState&)>& capture) {
   x_.push_back(displacement);
   y_.push_back(upper_sum);
   // Keep a state every `spacing` of shear, for as long back as a peak can still win.
   const bool keep = last_kept_ < 0.0 || displacement - last_kept_ >= spacing_ * (1.0 - 1e-6);
   if (keep) {
-    recent_.emplace_back(displacement, world);
+    recent_.emplace_back(displacement, SnapshotState{});
+    capture(recent_.back().second);
     last_kept_ = displacement;
     while (!recent_.empty() && recent_.front().first < displacement - window_ - halfwidth_ - spacing_) recent_.pop_front();
   }
@@ -26,7 +26,7 @@ void FailureTracker::add(double displacement, double upper_sum, const World& wor
     for (const auto& [x, w] : recent_)
       if (std::abs(x - f) <= halfwidth_ * (1.0 + 1e-6)) dense_.emplace(x, w);
   } else if (keep && displacement - f <= halfwidth_ * (1.0 + 1e-6)) {
-    dense_.emplace(displacement, world);
+    dense_.emplace(displacement, recent_.back().second);  // the state just kept
   }
   best_ = d;
 }
@@ -43,16 +43,16 @@ void FailureTracker::save(ByteWriter& out) const {
   out.put(std::uint64_t(recent_.size()));
   for (const auto& [d, w] : recent_) {
     out.put(d);
-    save_world_state(out, w);
+    save_snapshot_state(out, w);
   }
   out.put(std::uint64_t(dense_.size()));
   for (const auto& [d, w] : dense_) {
     out.put(d);
-    save_world_state(out, w);
+    save_snapshot_state(out, w);
   }
 }
 
-void FailureTracker::load(ByteReader& in, const World& like) {
+void FailureTracker::load(ByteReader& in) {
   x_ = in.get_vector<double>();
   y_ = in.get_vector<double>();
   best_.peak_index = std::size_t(in.get<std::uint64_t>());
@@ -65,14 +65,12 @@ void FailureTracker::load(ByteReader& in, const World& like) {
   dense_.clear();
   for (auto n = in.get<std::uint64_t>(); n > 0; --n) {
     const double d = in.get<double>();
-    recent_.emplace_back(d, like);
-    load_world_state(in, recent_.back().second);
+    recent_.emplace_back(d, SnapshotState{});
+    load_snapshot_state(in, recent_.back().second);
   }
   for (auto n = in.get<std::uint64_t>(); n > 0; --n) {
     const double d = in.get<double>();
-    World w = like;
-    load_world_state(in, w);
-    dense_.emplace(d, std::move(w));
+    load_snapshot_state(in, dense_[d]);
   }
 }
 

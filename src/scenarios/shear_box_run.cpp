@@ -29,6 +29,12 @@
 namespace shearbox {
 namespace {
 
+// The state a snapshot of the box writes: the world's records and the free surface over the box.
+void capture_box(const World& world, const ShearBoxSpec& spec, SnapshotState& state) {
+  capture_snapshot(world, state);
+  state.surface = surface_profile(world, spec);
+}
+
 // Snapshot files, their index and the two ParaView collections, kept in step.
 class SnapshotLog {
  public:
@@ -73,43 +79,64 @@ class SnapshotLog {
     }
   }
 
-  // A snapshot of `world` now, its formatting shared by two threads when the program has them.
+  // A snapshot of `world` now.
   void write(const World& world, const ShearBoxSpec& spec, double displacement, const std::string& label) {
-    run_both(true, [&] { format_share(world, spec, 0, true); }, [&] { format_share(world, spec, 1, true); });
-    write_formatted(world, displacement, label);
+    capture_box(world, spec, now_);
+    write(now_, displacement, label);
+  }
+  // A snapshot of a captured state (the failure tracker's), its formatting shared by two threads
+  // when the program has them.
+  void write(const SnapshotState& state, double displacement, const std::string& label) {
+    const SnapshotPaths paths{folder_, next_};
+    run_both(true, [&] { format_snapshot(state, paths, SnapshotShare::first, text_); },
+             [&] { format_snapshot(state, paths, SnapshotShare::second, text_); });
+    add(state.time, displacement, label);
   }
 
-  // The same in two calls, for a step inside World::run: format_share() by each thread of the
-  // world's team in its each_thread (thread 0 the CSVs, thread 1 the VTP files; alone, all five),
-  // then write_formatted() in its after(). Thread 1 runs while thread 0 still ends the step, which
-  // moves the walls: its share reads no wall.
+  // The same for a step inside World::run, in two calls: format_share() by each thread of the
+  // world's team in its each_thread (thread 0 captures the state, then it formats the CSVs and
+  // thread 1 the VTP files; alone, all five), then write_formatted() in its after().
   void format_share(const World& world, const ShearBoxSpec& spec, int thread, bool team) {
-    try {
-      const SnapshotShare share = !team ? SnapshotShare::all : thread == 0 ? SnapshotShare::first : SnapshotShare::second;
-      const SurfaceProfile surface = share == SnapshotShare::second ? SurfaceProfile{} : surface_profile(world, spec);
-      format_snapshot(world, surface, SnapshotPaths{folder_, next_}, share, text_);
-    } catch (...) {
-      error_[thread] = std::current_exception();  // each_thread must not throw: write_formatted() does
-    }
+    if (thread == 0) guarded(0, [&] { capture_box(world, spec, now_); });
+    if (team) barrier_.wait(thread);  // the state is captured
+    const SnapshotShare share = !team ? SnapshotShare::all : thread == 0 ? SnapshotShare::first : SnapshotShare::second;
+    guarded(thread, [&] { format_snapshot(now_, SnapshotPaths{folder_, next_}, share, text_); });
   }
-  void write_formatted(const World& world, double displacement, const std::string& label) {
+  void write_formatted(double displacement, const std::string& label) {
     for (std::exception_ptr& e : error_)
       if (e) std::rethrow_exception(std::exchange(e, nullptr));
-    const SnapshotPaths paths{folder_, next_};
-    write_snapshot_text(text_, paths);
-    index_.row({std::int64_t(next_), world.time(), displacement * 1e3, label});
-    grains_.add(world.time(), paths.grains_vtp());
-    contacts_.add(world.time(), paths.contacts_vtp());
-    ++next_;
+    add(now_.time, displacement, label);
   }
 
  private:
+  // each_thread must not throw: write_formatted() does.
+  template <class Work>
+  void guarded(int thread, Work&& work) {
+    try {
+      work();
+    } catch (...) {
+      if (!error_[thread]) error_[thread] = std::current_exception();
+    }
+  }
+  // Writes the formatted files and lists them.
+  void add(double time, double displacement, const std::string& label) {
+    const SnapshotPaths paths{folder_, next_};
+    write_snapshot_text(text_, paths);
+    index_.row({std::int64_t(next_), time, displacement * 1e3, label});
+    grains_.add(time, paths.grains_vtp());
+    contacts_.add(time, paths.contacts_vtp());
+    ++next_;
+  }
+
   std::filesystem::path folder_;
   CsvWriter index_;
   PvdCollection grains_, contacts_;
   int next_ = 0;
-  SnapshotText text_;  // its memory reused by every snapshot: fresh pages cost as much as the digits
+  // Their memory reused by every snapshot: fresh pages cost as much as the digits.
+  SnapshotState now_;
+  SnapshotText text_;
   std::exception_ptr error_[2];
+  PairBarrier barrier_;  // spins, as the step's own barriers do (engine/parallel.hpp)
 };
 
 std::string displacement_label(double d) {
@@ -172,7 +199,6 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   SnapshotLog::Saved saved_snapshots;
   if (resume) {
     read_checkpoint_state(options.out, *resume, [&] {
-      const World like = world;  // what the failure tracker's states are loaded into
       load_world_state(*resume, world);
       first_stage = resume->get<std::uint64_t>();
       first_k = resume->get<std::uint64_t>();
@@ -185,7 +211,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       probes.load(*resume);
       lid.load(*resume);
       results.load(*resume);
-      failure.load(*resume, like);
+      failure.load(*resume);
       fast_centroids.resize(std::size_t(resume->get<std::uint64_t>()));
       for (auto& [d, c] : fast_centroids) {
         d = resume->get<double>();
@@ -296,12 +322,12 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     if (boundary(k)) {
       const double d = shear_displacement();
       series.row(probes.row(world, "shear", d));
-      failure.add(d, probes.last_upper_sum(), world);
+      failure.add(d, probes.last_upper_sum(), [&](SnapshotState& kept) { capture_box(world, spec, kept); });
       fast_centroids.emplace_back(d, probes.last_fast_centroid());
       results.add(d, probes.last_stresses());
     }
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
-      snapshots.write_formatted(world, shear_displacement(), it->second);
+      snapshots.write_formatted(shear_displacement(), it->second);
     progress.update("shear", world.time(), step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
     if (boundary(k)) at_record(shear_index, k, true);
     if (k < shear_steps) lid.drive(world, hold_stress);  // for the next step
@@ -326,7 +352,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   // The critical failure and the dense snapshots around it.
   nlohmann::json critical = nullptr;
   if (failure.found()) {
-    for (const auto& [d, state] : failure.dense_states()) snapshots.write(state, spec, d, "failure");
+    for (const auto& [d, state] : failure.dense_states()) snapshots.write(state, d, "failure");
     const double f = failure.displacement();
     // Where: the fast grains' centroid in the rows just after the peak, while the sum drops.
     Vec2 where{};

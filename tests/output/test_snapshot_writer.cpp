@@ -305,19 +305,31 @@ TEST(SnapshotWriter, SharesFormatTheWritersFilesIntoReusedText) {
                     contacts_vtp = read_text(dir / "one" / "contacts.vtp");
 
   const SnapshotPaths paths{dir.path(), 0};
+  SnapshotState state;
+  capture_snapshot(world, state);
+  state.surface = surface;
   SnapshotText text;
-  format_snapshot(world, surface, paths, SnapshotShare::first, text);
+  format_snapshot(state, paths, SnapshotShare::first, text);
   EXPECT_EQ(text.grains_csv, grains_csv);
   EXPECT_EQ(text.contacts_csv, contacts_csv);
   EXPECT_EQ(text.surface_csv, surface_csv);
   EXPECT_TRUE(text.grains_vtp.empty() && text.contacts_vtp.empty()) << "the first share is the CSVs only";
-  format_snapshot(world, surface, paths, SnapshotShare::second, text);
+  format_snapshot(state, paths, SnapshotShare::second, text);
   EXPECT_EQ(text.grains_vtp, grains_vtp);
   EXPECT_EQ(text.contacts_vtp, contacts_vtp);
   EXPECT_EQ(text.grains_csv, grains_csv) << "the second share leaves the CSVs alone";
 
-  // Formatted again into the same text (the next snapshot): replaced, not appended to.
-  format_snapshot(world, surface, paths, SnapshotShare::all, text);
+  // Captured and formatted again into the same state and text (the next snapshot): replaced, not
+  // appended to; and the state through a checkpoint gives the same files.
+  capture_snapshot(world, state);
+  state.surface = surface;
+  ByteWriter out;
+  save_snapshot_state(out, state);
+  SnapshotState loaded;
+  ByteReader in(out.data());
+  load_snapshot_state(in, loaded);
+  EXPECT_TRUE(in.done());
+  format_snapshot(loaded, paths, SnapshotShare::all, text);
   EXPECT_EQ(text.contacts_csv, contacts_csv);
   EXPECT_EQ(text.contacts_vtp, contacts_vtp);
   write_snapshot_text(text, paths);

@@ -1,5 +1,6 @@
 // The failure tracker's kept states: the dense set around the winning peak must hold, for each of
-// its displacements, the state the run had there (scenarios/failure_tracker.hpp).
+// its displacements, the state the run had there, and only the states it keeps are captured
+// (scenarios/failure_tracker.hpp).
 #include "scenarios/failure_tracker.hpp"
 
 #include <gtest/gtest.h>
@@ -9,7 +10,6 @@
 #include <map>
 #include <vector>
 
-#include "engine/world_state.hpp"
 
 namespace shearbox {
 namespace {
@@ -44,12 +44,17 @@ TEST(FailureTracker, DenseStatesAreTheRunsOwnAroundTheWinningPeak) {
   // window 0.1, dense snapshots 0.05 either side, a state kept every 0.02 (every second row)
   FailureTracker tracker(0.1, 0.05, 0.02);
   std::map<long, Record> truth;  // by row
+  int captures = 0;
   for (long row = 0; row <= 100; ++row) {
     const double x = 0.01 * double(row);
     world.run(3);
     truth[row] = {world.time(), world.grains().pos[0].y};
-    tracker.add(x, series(x), world);
+    tracker.add(x, series(x), [&](SnapshotState& kept) {
+      ++captures;
+      capture_snapshot(world, kept);
+    });
   }
+  EXPECT_EQ(captures, 51) << "every second row";
   ASSERT_TRUE(tracker.found());
   EXPECT_NEAR(tracker.displacement(), 0.70, 1e-12);
   // The kept rows within 0.05 of the peak: 0.66, 0.68, 0.70, 0.72, 0.74.
@@ -57,8 +62,9 @@ TEST(FailureTracker, DenseStatesAreTheRunsOwnAroundTheWinningPeak) {
   for (const auto& [x, state] : tracker.dense_states()) {
     const long row = std::lround(x / 0.01);
     rows.push_back(row);
-    EXPECT_EQ(state.time(), truth[row].time) << "row " << row;
-    EXPECT_EQ(state.grains().pos[0].y, truth[row].height) << "row " << row;
+    EXPECT_EQ(state.time, truth[row].time) << "row " << row;
+    ASSERT_EQ(state.grains.size(), 1u);
+    EXPECT_EQ(state.grains[0].y, truth[row].height) << "row " << row;
   }
   EXPECT_EQ(rows, (std::vector<long>{66, 68, 70, 72, 74}));
 }
@@ -67,21 +73,22 @@ TEST(FailureTracker, DenseStatesAreTheRunsOwnAroundTheWinningPeak) {
 // tracker that was never saved.
 TEST(FailureTracker, SavedAndLoadedGoesOnAsBefore) {
   World world = falling_disk();
-  const World like = world;
   FailureTracker straight(0.1, 0.05, 0.02), resumed(0.1, 0.05, 0.02);
   for (long row = 0; row <= 100; ++row) {
     const double x = 0.01 * double(row);
     world.run(3);
-    straight.add(x, series(x), world);
-    if (row < 69) resumed.add(x, series(x), world);
+    auto capture = [&](SnapshotState& kept) { capture_snapshot(world, kept); };
+    straight.add(x, series(x), capture);
+    if (row < 69) resumed.add(x, series(x), capture);
     if (row == 68) {
       ByteWriter out;
       resumed.save(out);
       ByteReader in(out.data());
       resumed = FailureTracker(0.1, 0.05, 0.02);
-      resumed.load(in, like);
+      resumed.load(in);
+      EXPECT_TRUE(in.done());
     }
-    if (row >= 69) resumed.add(x, series(x), world);
+    if (row >= 69) resumed.add(x, series(x), capture);
   }
   ASSERT_TRUE(resumed.found());
   EXPECT_EQ(resumed.displacement(), straight.displacement());
@@ -89,8 +96,8 @@ TEST(FailureTracker, SavedAndLoadedGoesOnAsBefore) {
   for (auto a = resumed.dense_states().begin(), b = straight.dense_states().begin(); a != resumed.dense_states().end();
        ++a, ++b) {
     EXPECT_EQ(a->first, b->first);
-    EXPECT_EQ(a->second.time(), b->second.time());
-    EXPECT_EQ(a->second.grains().pos[0].y, b->second.grains().pos[0].y);
+    EXPECT_EQ(a->second.time, b->second.time);
+    EXPECT_EQ(a->second.grains[0].y, b->second.grains[0].y);
   }
 }
 
