@@ -1,11 +1,10 @@
 #include "output/snapshot_writer.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <iterator>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -38,7 +37,7 @@ class CsvText {
 
 // ASCII VTK XML, built into the caller's string as CsvText is. A non-finite value would load in
 // ParaView as a silent hole, so it is refused. The arrays' values come from functions of their
-// index rather than from vectors filled first: no copy of the state is made.
+// index rather than from vectors filled first: the captured state is not copied again.
 class VtpText {
  public:
   VtpText(std::string& text, const std::filesystem::path& path) : text_(text), file_(path.string()) { text_.clear(); }
