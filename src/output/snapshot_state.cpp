@@ -1,7 +1,5 @@
 #include "output/snapshot_state.hpp"
 
-#include <algorithm>
-#include <numeric>
 #include <stdexcept>
 
 namespace shearbox {
@@ -10,12 +8,14 @@ void capture_snapshot(const World& world, SnapshotState& state) {
   const Grains& g = world.grains();
   state.time = world.time();
   state.surface.clear();
-  std::vector<std::size_t> order(g.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return g.id[a] < g.id[b]; });
-  state.grains.clear();
-  for (std::size_t i : order)
-    state.grains.push_back({g.id[i], g.tag[i], g.pos[i].x, g.pos[i].y, g.vel[i].vx, g.vel[i].vy, g.vel[i].w, g.radius[i]});
+  // In id order, each grain into its place: the ids are 0 .. n - 1 (Grains::add numbers them).
+  const std::size_t n = g.size();
+  state.grains.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto id = std::size_t(g.id[i]);
+    if (id >= n) throw std::logic_error("grain ids are not 0 .. n - 1");
+    state.grains[id] = {g.id[i], g.tag[i], g.pos[i].x, g.pos[i].y, g.vel[i].vx, g.vel[i].vy, g.vel[i].w, g.radius[i]};
+  }
 
   const ContactSet& pairs = world.pairs();
   state.pairs.clear();

@@ -11,10 +11,17 @@ void FailureTracker::add(double displacement, double upper_sum, const std::funct
   // Keep a state every `spacing` of shear, for as long back as a peak can still win.
   const bool keep = last_kept_ < 0.0 || displacement - last_kept_ >= spacing_ * (1.0 - 1e-6);
   if (keep) {
-    recent_.emplace_back(displacement, SnapshotState{});
-    capture(recent_.back().second);
+    // Into the memory of the oldest state, if it is to go: fresh pages cost as much as the copy.
+    const double oldest = displacement - window_ - halfwidth_ - spacing_;
+    SnapshotState state;
+    if (!recent_.empty() && recent_.front().first < oldest) {
+      state = std::move(recent_.front().second);
+      recent_.pop_front();
+    }
+    capture(state);
+    recent_.emplace_back(displacement, std::move(state));
     last_kept_ = displacement;
-    while (!recent_.empty() && recent_.front().first < displacement - window_ - halfwidth_ - spacing_) recent_.pop_front();
+    while (!recent_.empty() && recent_.front().first < oldest) recent_.pop_front();
   }
   if (x_.size() < 2) return;
   const Drop d = largest_drop(x_, y_, window_);
