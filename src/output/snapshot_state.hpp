@@ -2,8 +2,8 @@
 // What a snapshot shows (docs/outputs.md, "Snapshot files"), copied out of a World: every grain in
 // id order and every contact in contact, with the values the files give. For the paper's box
 // about 0.9 MB, where a copy of the World (with its neighbour lists, colouring and step arrays)
-// took half a megabyte more: the failure tracker keeps dozens (the paper run's peak memory 98 ->
-// 71 MB). And the two threads that format one snapshot read a state that no step changes.
+// took half a megabyte more: the failure tracker keeps dozens (the paper run's peak memory 97 ->
+// 62 MB). And the two threads that format one snapshot read a state that no step changes.
 #include <cstdint>
 #include <utility>
 #include <vector>
