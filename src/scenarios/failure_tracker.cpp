@@ -1,7 +1,7 @@
 #include "scenarios/failure_tracker.hpp"
 
 #include <cmath>
-
+#include <utility>
 
 namespace shearbox {
 
