@@ -22,18 +22,16 @@ void capture_snapshot(const World& world, SnapshotState& state) {
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (!pairs.active[k]) continue;
     const Vec2 p = world.pair_point(k), f = world.pair_force(k);
-    const Position &a = g.pos[pairs.first[k]], &b = g.pos[pairs.second[k]];
     state.pairs.push_back({g.id[pairs.first[k]], g.id[pairs.second[k]], p.x, p.y, pairs.nx[k], pairs.ny[k], pairs.fn(k),
-                           pairs.ft(k), f.x, f.y, a.x, a.y, b.x, b.y});
+                           pairs.ft(k), f.x, f.y});
   }
   const ContactSet& walls = world.wall_contacts();
   state.walls.clear();
   for (std::size_t k = 0; k < walls.size(); ++k) {
     if (!walls.active[k]) continue;
     const Vec2 p = world.wall_contact_point(k), f = world.wall_contact_force(k);
-    const Position& a = g.pos[walls.first[k]];
     state.walls.push_back({g.id[walls.first[k]], std::int64_t{walls.second[k]}, p.x, p.y, walls.nx[k], walls.ny[k],
-                           walls.fn(k), walls.ft(k), f.x, f.y, a.x, a.y, 0.0, 0.0});
+                           walls.fn(k), walls.ft(k), f.x, f.y});
   }
 }
 

@@ -151,7 +151,8 @@ void format_contacts_vtp(const SnapshotState& state, const std::filesystem::path
   // Each line's two points, its grains' centres.
   vtp.doubles("", 3, 2 * lines, [&](std::size_t k) {
     const SnapshotState::Contact& line = c[k / 6];
-    return k % 6 < 3 ? xyz(k, line.xi, line.yi) : xyz(k, line.xj, line.yj);
+    const SnapshotState::Grain& end = state.grains[std::size_t(k % 6 < 3 ? line.i : line.j)];
+    return xyz(k, end.x, end.y);
   });
   vtp.end_section("Points");
   vtp.section("Lines");
