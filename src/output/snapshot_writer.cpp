@@ -210,12 +210,16 @@ void format_snapshot(const SnapshotState& state, const SnapshotPaths& paths, Sna
   }
 }
 
-void write_snapshot_text(const SnapshotText& text, const SnapshotPaths& paths) {
-  write_file_atomically(paths.grains_csv(), text.grains_csv, Durability::whole);
-  write_file_atomically(paths.contacts_csv(), text.contacts_csv, Durability::whole);
-  write_file_atomically(paths.surface_csv(), text.surface_csv, Durability::whole);
-  write_file_atomically(paths.grains_vtp(), text.grains_vtp, Durability::whole);
-  write_file_atomically(paths.contacts_vtp(), text.contacts_vtp, Durability::whole);
+void write_snapshot_text(const SnapshotText& text, const SnapshotPaths& paths, SnapshotShare share) {
+  if (share != SnapshotShare::second) {
+    write_file_atomically(paths.grains_csv(), text.grains_csv, Durability::whole);
+    write_file_atomically(paths.contacts_csv(), text.contacts_csv, Durability::whole);
+    write_file_atomically(paths.surface_csv(), text.surface_csv, Durability::whole);
+  }
+  if (share != SnapshotShare::first) {
+    write_file_atomically(paths.grains_vtp(), text.grains_vtp, Durability::whole);
+    write_file_atomically(paths.contacts_vtp(), text.contacts_vtp, Durability::whole);
+  }
 }
 
 void write_snapshot(const World& world, const SurfaceProfile& surface, const SnapshotPaths& paths) {

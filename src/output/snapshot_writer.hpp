@@ -44,15 +44,15 @@ void write_snapshot(const World& world, const SurfaceProfile& surface, const Sna
 // The same in parts, so that a state can be kept and written later (output/snapshot_state.hpp),
 // and the formatting, most of a snapshot's time, shared by two threads while the writing stays on
 // one: format_snapshot() builds the files' text from a captured state (throwing, as the writers
-// above, on a value that cannot be written), write_snapshot_text() writes the five files. A
-// SnapshotText kept from one snapshot to the next reuses its strings' memory.
+// above, on a value that cannot be written), write_snapshot_text() writes them. A SnapshotText
+// kept from one snapshot to the next reuses its strings' memory.
 struct SnapshotText {
   std::string grains_csv, contacts_csv, surface_csv, grains_vtp, contacts_vtp;
 };
-// Which files one call formats: all, or one of two shares of about the same cost (the CSVs; the
-// VTP files).
+// Which files one call formats or writes: all, or one of two shares of about the same cost (the
+// CSVs; the VTP files).
 enum class SnapshotShare { all, first, second };
 void format_snapshot(const SnapshotState& state, const SnapshotPaths& paths, SnapshotShare share, SnapshotText& text);
-void write_snapshot_text(const SnapshotText& text, const SnapshotPaths& paths);
+void write_snapshot_text(const SnapshotText& text, const SnapshotPaths& paths, SnapshotShare share = SnapshotShare::all);
 
 }  // namespace shearbox

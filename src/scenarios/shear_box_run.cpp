@@ -84,32 +84,31 @@ class SnapshotLog {
     capture_box(world, spec, now_);
     write(now_, displacement, label);
   }
-  // A snapshot of a captured state (the failure tracker's), its formatting shared by two threads
-  // when the program has them.
+  // A snapshot of a captured state (the failure tracker's), its files formatted and written by
+  // two threads when the program has them.
   void write(const SnapshotState& state, double displacement, const std::string& label) {
-    const SnapshotPaths paths{folder_, next_};
-    run_both(true, [&] { format_snapshot(state, paths, SnapshotShare::first, text_); },
-             [&] { format_snapshot(state, paths, SnapshotShare::second, text_); });
+    run_both(true, [&] { format_and_write(state, SnapshotShare::first); },
+             [&] { format_and_write(state, SnapshotShare::second); });
     add(state.time, displacement, label);
   }
 
-  // The same for a step inside World::run, in two calls: format_share() by each thread of the
-  // world's team in its each_thread (thread 0 captures the state, then it formats the CSVs and
-  // thread 1 the VTP files; alone, all five), then write_formatted() in its after().
-  void format_share(const World& world, const ShearBoxSpec& spec, int thread, bool team) {
+  // The same for a step inside World::run, in two calls: write_share() by each thread of the
+  // world's team in its each_thread (thread 0 captures the state, then it formats and writes the
+  // CSVs and thread 1 the VTP files; alone, all five), then list() in its after().
+  void write_share(const World& world, const ShearBoxSpec& spec, int thread, bool team) {
     if (thread == 0) guarded(0, [&] { capture_box(world, spec, now_); });
     if (team) barrier_.wait(thread);  // the state is captured
     const SnapshotShare share = !team ? SnapshotShare::all : thread == 0 ? SnapshotShare::first : SnapshotShare::second;
-    guarded(thread, [&] { format_snapshot(now_, SnapshotPaths{folder_, next_}, share, text_); });
+    guarded(thread, [&] { format_and_write(now_, share); });
   }
-  void write_formatted(double displacement, const std::string& label) {
+  void list(double displacement, const std::string& label) {
     for (std::exception_ptr& e : error_)
       if (e) std::rethrow_exception(std::exchange(e, nullptr));
     add(now_.time, displacement, label);
   }
 
  private:
-  // each_thread must not throw: write_formatted() does.
+  // each_thread must not throw: list() does.
   template <class Work>
   void guarded(int thread, Work&& work) {
     try {
@@ -118,10 +117,15 @@ class SnapshotLog {
       if (!error_[thread]) error_[thread] = std::current_exception();
     }
   }
-  // Writes the formatted files and lists them.
+  // One share's files, formatted and written: each thread writes its own.
+  void format_and_write(const SnapshotState& state, SnapshotShare share) {
+    const SnapshotPaths paths{folder_, next_};
+    format_snapshot(state, paths, share, text_);
+    write_snapshot_text(text_, paths, share);
+  }
+  // Lists the snapshot just written, once all its files are.
   void add(double time, double displacement, const std::string& label) {
     const SnapshotPaths paths{folder_, next_};
-    write_snapshot_text(text_, paths);
     index_.row({std::int64_t(next_), time, displacement * 1e3, label});
     grains_.add(time, paths.grains_vtp());
     contacts_.add(time, paths.contacts_vtp());
@@ -327,7 +331,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       results.add(d, probes.last_stresses());
     }
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
-      snapshots.write_formatted(shear_displacement(), it->second);
+      snapshots.list(shear_displacement(), it->second);
     progress.update("shear", world.time(), step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
     if (boundary(k)) at_record(shear_index, k, true);
     if (k < shear_steps) lid.drive(world, hold_stress);  // for the next step
@@ -342,7 +346,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   };
   auto shear_part = [&](int thread, bool team) {
     probes.sum_part(world, thread, team);
-    if (snapshot_now) snapshots.format_share(world, spec, thread, team);
+    if (snapshot_now) snapshots.write_share(world, spec, thread, team);
   };
   if (k0 < shear_steps) lid.drive(world, hold_stress);
   world.run(shear_steps - k0, complete, after, shear_part);
