@@ -183,11 +183,15 @@ void write_from_world(const World& world, const std::filesystem::path& path, For
 
 }  // namespace
 
-void write_grains_csv(const World& world, const std::filesystem::path& path) { write_from_world(world, path, format_grains_csv); }
+void write_grains_csv(const World& world, const std::filesystem::path& path) {
+  write_from_world(world, path, format_grains_csv);
+}
 void write_contacts_csv(const World& world, const std::filesystem::path& path) {
   write_from_world(world, path, format_contacts_csv);
 }
-void write_grains_vtp(const World& world, const std::filesystem::path& path) { write_from_world(world, path, format_grains_vtp); }
+void write_grains_vtp(const World& world, const std::filesystem::path& path) {
+  write_from_world(world, path, format_grains_vtp);
+}
 void write_contacts_vtp(const World& world, const std::filesystem::path& path) {
   write_from_world(world, path, format_contacts_vtp);
 }
