@@ -14,7 +14,6 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <string>
 
 #include "engine/world.hpp"
@@ -25,15 +24,11 @@ using namespace shearbox;
 namespace {
 
 World make_bed(std::size_t n, Scheme scheme) {
-  WorldSettings s;
-  s.adapt_threads = false;  // the threads asked for, throughout
-  s.dt = 1e-4;
-  World w = bench::lattice_bed(n, s);
-  w.run(100);  // the bed presses together: every grain in contact
+  World w = bench::pressed_bed(n);
   if (scheme == Scheme::explicit_euler) {
     // Same bed, explicit scheme with half of Table 1's damping (the LAMMPS peer's): the explicit
     // step is unstable at the full damping and this step.
-    WorldSettings e = s;
+    WorldSettings e = w.settings();
     e.integrator.scheme = Scheme::explicit_euler;
     World x(w.grains(), w.walls(), bench::table1_laws(0.5), e);
     x.run(2);
@@ -56,11 +51,7 @@ void sizes_and_kernels(benchmark::internal::Benchmark* b) {
       if (available(isa)) b->Args({n, std::int64_t(isa)});
 }
 
-std::size_t grains_arg(benchmark::State& state) {
-  std::size_t n = std::size_t(state.range(0));
-  if (const char* cap = std::getenv("SHEARBOX_BENCH_GRAINS")) n = std::min<std::size_t>(n, std::strtoull(cap, nullptr, 10));
-  return n;
-}
+std::size_t grains_arg(benchmark::State& state) { return bench::capped_grains(std::size_t(state.range(0))); }
 
 void BM_ContactForces(benchmark::State& state) {
   World w = make_bed(grains_arg(state), Scheme::explicit_euler);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <utility>
 
 #include "engine/world.hpp"
@@ -34,6 +35,23 @@ inline World lattice_bed(std::size_t n, const WorldSettings& settings) {
               Wall{.name = "right", .a = {width, 0}, .b = {width, 0.12}, .material = 1},
               Wall{.name = "floor", .a = {-0.01, 0}, .b = {width + 0.01, 0}, .material = 1}};
   return World(std::move(g), std::move(walls), table1_laws(), settings);
+}
+
+// The bed pressed together under gravity on Table 1 at the paper's step (100 steps: every grain
+// in contact), on the threads asked for throughout.
+inline World pressed_bed(std::size_t n) {
+  WorldSettings s;
+  s.adapt_threads = false;
+  s.dt = 1e-4;
+  World w = lattice_bed(n, s);
+  w.run(100);
+  return w;
+}
+
+// A benchmark's bed size, capped by SHEARBOX_BENCH_GRAINS (the ctest smoke tests' 300 grains).
+inline std::size_t capped_grains(std::size_t n) {
+  if (const char* cap = std::getenv("SHEARBOX_BENCH_GRAINS")) n = std::min<std::size_t>(n, std::strtoull(cap, nullptr, 10));
+  return n;
 }
 
 }  // namespace shearbox::bench

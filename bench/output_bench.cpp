@@ -12,8 +12,6 @@
 // SHEARBOX_BENCH_GRAINS=300 limits the bed to that many grains (the ctest smoke test).
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <unistd.h>
 
@@ -24,27 +22,14 @@ using namespace shearbox;
 
 namespace {
 
-World pressed_bed(benchmark::State& state) {
-  std::size_t n = std::size_t(state.range(0));
-  if (const char* cap = std::getenv("SHEARBOX_BENCH_GRAINS")) n = std::min<std::size_t>(n, std::strtoull(cap, nullptr, 10));
-  WorldSettings s;
-  s.adapt_threads = false;
-  s.dt = 1e-4;
-  World w = bench::lattice_bed(n, s);
-  w.run(100);  // pressed together: every grain in contact
-  return w;
-}
+World bed(benchmark::State& state) { return bench::pressed_bed(bench::capped_grains(std::size_t(state.range(0)))); }
 
-// The bed's state as a snapshot writes it, with a made-up surface.
-SnapshotState captured(const World& w) {
-  SnapshotState state;
-  capture_snapshot(w, state);
-  state.surface = {{0.0, 0.03}, {0.001, 0.031}};
-  return state;
-}
+const SurfaceProfile kSurface{{0.0, 0.03}, {0.001, 0.031}};  // made up: the bed has no box
 
 void BM_FormatSnapshot(benchmark::State& state) {
-  const SnapshotState snapshot = captured(pressed_bed(state));
+  SnapshotState snapshot;
+  capture_snapshot(bed(state), snapshot);
+  snapshot.surface = kSurface;
   const auto share = SnapshotShare(state.range(1));
   state.SetLabel(share == SnapshotShare::all ? "all" : share == SnapshotShare::first ? "first (CSV)" : "second (VTP)");
   SnapshotText text;
@@ -58,7 +43,7 @@ void BM_FormatSnapshot(benchmark::State& state) {
 }
 
 void BM_WriteSnapshot(benchmark::State& state) {
-  const World w = pressed_bed(state);
+  const World w = bed(state);
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("shearbox_output_bench_" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
@@ -68,7 +53,7 @@ void BM_WriteSnapshot(benchmark::State& state) {
   SnapshotText text;
   for (auto _ : state) {
     capture_snapshot(w, snapshot);
-    snapshot.surface = {{0.0, 0.03}, {0.001, 0.031}};
+    snapshot.surface = kSurface;
     format_snapshot(snapshot, paths, SnapshotShare::all, text);
     write_snapshot_text(text, paths);
     state.PauseTiming();
