@@ -28,7 +28,9 @@ wait
 clang++ "${flags[@]}" "${objects[@]}" $(pkg-config --libs tomlplusplus fmt) -o "$build/scene_parser_fuzz"
 
 # New inputs go to the build's corpus; the seeds stay as they are. One process, a fixed count.
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+# The target writes each input to a scratch file in TMPDIR: the build's, emptied first.
+rm -rf "$build/tmp" && mkdir -p "$build/tmp"
+TMPDIR="$build/tmp" ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   "$build/scene_parser_fuzz" -runs="$runs" -max_len=4096 -timeout=20 -rss_limit_mb=2048 \
   -artifact_prefix="$build/" "$build/corpus" "$src/fuzz/corpus"
 echo "fuzz: $runs inputs, no crash"

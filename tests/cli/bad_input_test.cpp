@@ -181,7 +181,7 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputTest, RefusedWithItsMessageAndNothingWritten) {
   const BadInput& row = GetParam();
-  CliTempDir dir;
+  ScratchDir dir;
   std::string file, text;
   if (row.config.empty()) {
     file = "scene.toml";  // relative to the folder the program runs in
@@ -216,7 +216,7 @@ INSTANTIATE_TEST_SUITE_P(Table, BadInputTest, ::testing::ValuesIn(rows),
                          [](const ::testing::TestParamInfo<BadInput>& p) { return p.param.name; });
 
 TEST(BadInput, MissingFile) {
-  CliTempDir dir;
+  ScratchDir dir;
   for (const std::vector<std::string>& args : {std::vector<std::string>{"check", "no-such-scene.toml"},
                                                std::vector<std::string>{"run", "no-such-scene.toml", "--out", "out"}}) {
     const ProgramResult r = run_program(args, dir.path());
@@ -227,7 +227,7 @@ TEST(BadInput, MissingFile) {
 }
 
 TEST(BadInput, InvalidTomlNamesItsLine) {
-  CliTempDir dir;
+  ScratchDir dir;
   write_text(dir / "broken.toml", "[simulation]\ntime_step = 1e-4\n[[materials]\nname = \"grain\"\n");
   const ProgramResult r = run_program({"check", "broken.toml"}, dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -235,7 +235,7 @@ TEST(BadInput, InvalidTomlNamesItsLine) {
 }
 
 TEST(BadInput, CheckListsEveryProblemAtOnce) {
-  CliTempDir dir;
+  ScratchDir dir;
   BadInput row{"several",
                {{"time_step = 1e-5", "time_stpe = 1e-5"},   // unknown key, and time_step missing
                 {"to = [0.01, 0.0]", "to = [0.0, 0.0]"},    // zero-length wall
@@ -255,7 +255,7 @@ TEST(BadInput, CheckListsEveryProblemAtOnce) {
 }
 
 TEST(BadInput, ValidSceneIsAccepted) {  // the table's base scene itself is fine
-  CliTempDir dir;
+  ScratchDir dir;
   write_text(dir / "scene.toml", base_scene);
   const ProgramResult r = run_program({"check", "scene.toml"}, dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -263,7 +263,7 @@ TEST(BadInput, ValidSceneIsAccepted) {  // the table's base scene itself is fine
 
 // Asked for, a step beyond the limit runs, and says so on stderr and in summary.json.
 TEST(BadInput, StepBeyondTheLimitRunsWhenTheSceneSaysWarn) {
-  CliTempDir dir;
+  ScratchDir dir;
   write_text(dir / "scene.toml", base_scene);
   const std::vector<std::string> run = {"run", "scene.toml", "--out", "out", "--quiet", "--set", "simulation.time_step=1e-4",
                                         "--set", "integrator.scheme=explicit"};
@@ -278,7 +278,7 @@ TEST(BadInput, StepBeyondTheLimitRunsWhenTheSceneSaysWarn) {
 }
 
 TEST(BadInput, NonEmptyOutputFolderIsRefusedWithoutForce) {
-  CliTempDir dir;
+  ScratchDir dir;
   write_text(dir / "scene.toml", base_scene);
   std::filesystem::create_directories(dir / "out");
   write_text(dir / "out" / "keep.txt", "precious");

@@ -33,7 +33,7 @@ std::vector<std::string> scene_args(const std::string& out) {
 }
 
 TEST(Checkpoint, SceneStoppedAndResumedIsBitIdentical) {
-  CliTempDir dir;
+  ScratchDir dir;
   ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
   const ProgramResult stopped = run_program(with(scene_args("B"), {"--stop-after-steps", "1650"}), dir.path());
   EXPECT_EQ(stopped.exit_code, 143) << stopped.output;
@@ -45,7 +45,7 @@ TEST(Checkpoint, SceneStoppedAndResumedIsBitIdentical) {
 }
 
 TEST(Checkpoint, RealSigtermThenResume) {
-  CliTempDir dir;
+  ScratchDir dir;
   ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
@@ -68,7 +68,7 @@ TEST(Checkpoint, RealSigtermThenResume) {
 }
 
 TEST(Checkpoint, CorruptedOrTruncatedIsRefusedAndPreviousKept) {
-  CliTempDir dir;
+  ScratchDir dir;
   ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
   ASSERT_EQ(run_program(with(scene_args("B"), {"--stop-after-steps", "2000"}), dir.path()).exit_code, 143);
   const fs::path ckpt = dir / "B/checkpoint.bin";

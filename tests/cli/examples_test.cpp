@@ -14,7 +14,7 @@ namespace {
 std::string example(const std::string& name) { return std::string(SHEARBOX_SOURCE_DIR) + "/examples/" + name; }
 
 TEST(Examples, TwoGrainCollisionPartsAtTheNoTensionRestitution) {
-  CliTempDir dir;
+  ScratchDir dir;
   const ProgramResult r = run_program({"run", example("two-grain-collision.toml"), "--out", (dir / "out").string(), "--quiet"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const CsvTable t((dir / "out/trajectories.csv").string());
@@ -27,7 +27,7 @@ TEST(Examples, TwoGrainCollisionPartsAtTheNoTensionRestitution) {
 }
 
 TEST(Examples, DiskOnAnInclineRollsAtTwoThirdsOfGSinTheta) {
-  CliTempDir dir;
+  ScratchDir dir;
   const ProgramResult r = run_program({"run", example("incline.toml"), "--out", (dir / "out").string(), "--quiet"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const CsvTable t((dir / "out/trajectories.csv").string());
@@ -38,7 +38,7 @@ TEST(Examples, DiskOnAnInclineRollsAtTwoThirdsOfGSinTheta) {
 }
 
 TEST(Examples, SettlingBedRestsOnItsWalls) {
-  CliTempDir dir;
+  ScratchDir dir;
   const ProgramResult r = run_program({"run", example("settling-bed.toml"), "--out", (dir / "out").string(), "--quiet"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const CsvTable t((dir / "out/walls.csv").string());
@@ -52,7 +52,7 @@ TEST(Examples, SettlingBedRestsOnItsWalls) {
 // The closing line tells where the wall time went, as summary.json does: the rebuilds and the
 // recording, each a part of the whole.
 TEST(Examples, ClosingLineSplitsTheWallTimeAsTheSummary) {
-  CliTempDir dir;
+  ScratchDir dir;
   const ProgramResult r = run_program({"run", example("settling-bed.toml"), "--out", (dir / "out").string(), "--quiet"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::size_t at = r.output.find(" in ");

@@ -112,7 +112,7 @@ void expect_clean_csv(const std::filesystem::path& dir) {
 }
 
 TEST(RunGuard, GrainLeavingTheDomainStopsTheRunWithExitCode3) {
-  CliTempDir dir;
+  ScratchDir dir;
   write_text(dir / "escaping.toml", escaping);
   const ProgramResult r = run_program({"run", "escaping.toml", "--out", "out", "--quiet"}, dir.path());
   EXPECT_EQ(r.exit_code, 3) << r.output;
@@ -135,7 +135,7 @@ TEST(RunGuard, GrainLeavingTheDomainStopsTheRunWithExitCode3) {
 }
 
 TEST(RunGuard, GrainsSinkingIntoEachOtherStopTheRun) {
-  CliTempDir dir;
+  ScratchDir dir;
   write_text(dir / "sinking.toml", sinking);
   const ProgramResult r = run_program({"run", "sinking.toml", "--out", "out", "--quiet"}, dir.path());
   EXPECT_EQ(r.exit_code, 3) << r.output;
@@ -150,7 +150,7 @@ TEST(RunGuard, GrainsSinkingIntoEachOtherStopTheRun) {
 }
 
 TEST(RunGuard, SettingsComeFromTheGuardsTable) {
-  CliTempDir dir;
+  ScratchDir dir;
   write_text(dir / "sinking.toml", sinking);
   // A looser limit and a finer check: caught later in overlap, at a step of its own.
   const ProgramResult later = run_program({"run", "sinking.toml", "--out", "a", "--quiet", "--set",

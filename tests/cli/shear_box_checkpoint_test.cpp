@@ -28,7 +28,7 @@ std::vector<std::string> box_args(const std::string& out, std::vector<std::strin
 }
 
 void stop_resume_and_compare(std::uint64_t stop_at) {
-  CliTempDir dir;
+  ScratchDir dir;
   ASSERT_EQ(run_program(box_args("A"), dir.path()).exit_code, 0);
   ASSERT_FALSE(without_timing(dir / "A/summary.json")["critical_failure"].is_null());  // dense snapshots written
   const ProgramResult stopped = run_program(box_args("B", {"--stop-after-steps", std::to_string(stop_at)}), dir.path());
@@ -50,7 +50,7 @@ TEST(ShearBoxCheckpoint, StoppedInShearAndResumedIsBitIdentical) {
 }
 
 TEST(ShearBoxCheckpoint, CorruptedIsRefused) {
-  CliTempDir dir;
+  ScratchDir dir;
   ASSERT_EQ(run_program(box_args("B", {"--stop-after-steps", "3000"}), dir.path()).exit_code, 143);
   const fs::path ckpt = dir / "B/checkpoint.bin";
   const std::string series_before = read_text(dir / "B/timeseries.csv");

@@ -14,7 +14,7 @@ namespace shearbox {
 namespace {
 
 using test::read_text;
-using test::TempDir;
+using test::ScratchDir;
 
 std::size_t files_in(const std::filesystem::path& folder) {
   std::size_t n = 0;
@@ -26,7 +26,7 @@ std::size_t files_in(const std::filesystem::path& folder) {
 class AtomicFileAs : public ::testing::TestWithParam<Durability> {};
 
 TEST_P(AtomicFileAs, WritesAndReplaces) {
-  TempDir dir;
+  ScratchDir dir;
   const auto target = dir / "a.txt";
   write_file_atomically(target, "first\n", GetParam());
   EXPECT_EQ(read_text(target), "first\n");
@@ -36,7 +36,7 @@ TEST_P(AtomicFileAs, WritesAndReplaces) {
 }
 
 TEST(AtomicFile, ErrorNamesPathAndOsError) {
-  TempDir dir;
+  ScratchDir dir;
   test::write_text(dir / "plain", "a regular file\n");
   const auto target = dir / "plain" / "target.txt";  // parent is a file: fails even as root
   try {
@@ -53,7 +53,7 @@ TEST(AtomicFile, ErrorNamesPathAndOsError) {
 // A write that fails half way (the file-size limit applies to root too) must leave the old
 // content in place and no temporary behind.
 TEST_P(AtomicFileAs, FailedWriteLeavesOldFileIntact) {
-  TempDir dir;
+  ScratchDir dir;
   const auto target = dir / "keep.csv";
   write_file_atomically(target, "old content\n", GetParam());
 
@@ -84,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(Durabilities, AtomicFileAs, ::testing::Values(Durabilit
                          durability_name);
 
 TEST(SyncFileSystem, SyncsAFolderAndNamesOneItCannotOpen) {
-  TempDir dir;
+  ScratchDir dir;
   write_file_atomically(dir / "a.csv", "x\n", Durability::whole);
   EXPECT_NO_THROW(sync_file_system(dir.path()));
   const auto missing = dir / "no such folder";

@@ -19,10 +19,10 @@ namespace {
 using test::lines_of;
 using test::read_text;
 using test::split;
-using test::TempDir;
+using test::ScratchDir;
 
 TEST(CsvWriter, RoundTripIsBitIdentical) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "t.csv";
   const std::vector<double> values = {0.1,
                                       1.0 / 3.0,
@@ -58,7 +58,7 @@ TEST(CsvWriter, RoundTripIsBitIdentical) {
 // The fewest digits that read back as the same double, not 17 always (docs/outputs.md): the
 // files stay short and say 0.1 where 17 digits say 0.10000000000000001.
 TEST(CsvWriter, DoublesAreWrittenInTheirShortestExactForm) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "s.csv";
   {
     CsvWriter csv(path, {"a_m", "b_m", "c_m", "d_m", "e_m"});
@@ -69,7 +69,7 @@ TEST(CsvWriter, DoublesAreWrittenInTheirShortestExactForm) {
 
 // What a killed run leaves is what is on disk after each row() returns.
 TEST(CsvWriter, EachRowIsOnDiskWhenRowReturns) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "t.csv";
   CsvWriter csv(path, {"a", "b"});
   EXPECT_EQ(read_text(path), "a,b\n");
@@ -80,7 +80,7 @@ TEST(CsvWriter, EachRowIsOnDiskWhenRowReturns) {
 }
 
 TEST(CsvWriter, NanIsRefusedNamingFileColumnAndValue) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "series.csv";
   CsvWriter csv(path, {"time_s", "shear_force_N_per_m"});
   csv.row({0.0, 1.0});
@@ -99,7 +99,7 @@ TEST(CsvWriter, NanIsRefusedNamingFileColumnAndValue) {
 }
 
 TEST(CsvWriter, WrongValueCountIsRefused) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "t.csv";
   CsvWriter csv(path, {"a", "b", "c"});
   try {
@@ -119,7 +119,7 @@ TEST(CsvWriter, WrongValueCountIsRefused) {
 }
 
 TEST(CsvWriter, AppendRepairsTruncatedLastLine) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "t.csv";
   {
     CsvWriter csv(path, {"a", "b"});
@@ -143,7 +143,7 @@ TEST(CsvWriter, AppendRepairsTruncatedLastLine) {
 }
 
 TEST(CsvWriter, AppendChecksHeader) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "t.csv";
   { CsvWriter csv(path, {"a", "b"}); }
   EXPECT_THROW(CsvWriter(path, {"a", "c"}, CsvMode::append), std::runtime_error);
@@ -151,7 +151,7 @@ TEST(CsvWriter, AppendChecksHeader) {
 }
 
 TEST(CsvWriter, AppendToMissingOrHeaderlessFileStartsAfresh) {
-  TempDir dir;
+  ScratchDir dir;
   { CsvWriter csv(dir / "new.csv", {"a"}, CsvMode::append); }
   EXPECT_EQ(read_text(dir / "new.csv"), "a\n");
   test::write_text(dir / "cut.csv", "a,");

@@ -13,10 +13,10 @@ namespace {
 
 using nlohmann::json;
 using test::read_text;
-using test::TempDir;
+using test::ScratchDir;
 
 TEST(JsonFile, PrettyAndRoundTrips) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "summary.json";
   const json value = {{"config", "paper"}, {"dt_s", 1e-4}, {"walls", {{{"name", "floor"}, {"index", 0}}}},
                       {"x", 0.1 + 0.2}};
@@ -29,7 +29,7 @@ TEST(JsonFile, PrettyAndRoundTrips) {
 }
 
 TEST(JsonFile, NonFiniteIsRefusedNamingKeyPath) {
-  TempDir dir;
+  ScratchDir dir;
   const auto path = dir / "summary.json";
   write_json_atomically(path, json{{"ok", true}});
   const std::string before = read_text(path);

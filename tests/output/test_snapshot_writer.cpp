@@ -23,7 +23,7 @@ namespace {
 using test::lines_of;
 using test::read_text;
 using test::split;
-using test::TempDir;
+using test::ScratchDir;
 
 // Two hexagonal rows of disks resting on a floor, added right to left so that the engine's
 // spatial sort reorders them (the writers must still list grains by id).
@@ -125,7 +125,7 @@ TEST(SnapshotPaths, FourDigitZeroPaddedNames) {
 }
 
 TEST(SnapshotWriter, GrainsCsvInIdOrderWithExactValues) {
-  TempDir dir;
+  ScratchDir dir;
   const World world = small_world();
   const Grains& g = world.grains();
   ASSERT_FALSE(std::is_sorted(g.id.begin(), g.id.end()))
@@ -153,7 +153,7 @@ TEST(SnapshotWriter, GrainsCsvInIdOrderWithExactValues) {
 }
 
 TEST(SnapshotWriter, ContactsCsvListsEveryActiveContact) {
-  TempDir dir;
+  ScratchDir dir;
   const World world = small_world();
   const Grains& g = world.grains();
   const std::size_t n_pairs = active(world.pairs()), n_walls = active(world.wall_contacts());
@@ -204,7 +204,7 @@ TEST(SnapshotWriter, ContactsCsvListsEveryActiveContact) {
 }
 
 TEST(SnapshotWriter, SurfaceCsv) {
-  TempDir dir;
+  ScratchDir dir;
   write_surface_csv({{0.0, 0.02}, {0.01, 0.1 + 0.2}}, dir / "s.csv");
   EXPECT_EQ(read_text(dir / "s.csv"), "x_m,surface_y_m\n0,0.02\n0.01,0.30000000000000004\n");
   EXPECT_THROW(write_surface_csv({{0.0, std::numeric_limits<double>::quiet_NaN()}}, dir / "bad.csv"),
@@ -213,7 +213,7 @@ TEST(SnapshotWriter, SurfaceCsv) {
 }
 
 TEST(SnapshotWriter, GrainsVtpHasOnePointPerGrain) {
-  TempDir dir;
+  ScratchDir dir;
   const World world = small_world();
   const std::size_t n = world.grains().size();
   write_grains_vtp(world, dir / "grains.vtp");
@@ -237,7 +237,7 @@ TEST(SnapshotWriter, GrainsVtpHasOnePointPerGrain) {
 }
 
 TEST(SnapshotWriter, ContactsVtpHasOneLinePerGrainContact) {
-  TempDir dir;
+  ScratchDir dir;
   const World world = small_world();
   const std::size_t lines = active(world.pairs());
   ASSERT_GT(lines, 0u);
@@ -259,7 +259,7 @@ TEST(SnapshotWriter, ContactsVtpHasOneLinePerGrainContact) {
 }
 
 TEST(SnapshotWriter, NonFiniteGrainStateIsRefused) {
-  TempDir dir;
+  ScratchDir dir;
   World world = small_world();
   world.grains().vel[3].vx = std::numeric_limits<double>::quiet_NaN();
   try {
@@ -279,7 +279,7 @@ TEST(SnapshotWriter, NonFiniteGrainStateIsRefused) {
 }
 
 TEST(SnapshotWriter, WriteSnapshotWritesAllFiveFiles) {
-  TempDir dir;
+  ScratchDir dir;
   const World world = small_world();
   const SnapshotPaths paths{dir.path(), 3};
   write_snapshot(world, {{0.1, 0.02}}, paths);
@@ -291,7 +291,7 @@ TEST(SnapshotWriter, WriteSnapshotWritesAllFiveFiles) {
 // The run's two threads each format a share of a snapshot into text kept from the last one; the
 // files must be the writers' own, byte for byte.
 TEST(SnapshotWriter, SharesFormatTheWritersFilesIntoReusedText) {
-  TempDir dir;
+  ScratchDir dir;
   const World world = small_world();
   const SurfaceProfile surface{{0.1, 0.02}, {0.11, 0.021}};
   std::filesystem::create_directories(dir / "one");
@@ -341,7 +341,7 @@ TEST(SnapshotWriter, SharesFormatTheWritersFilesIntoReusedText) {
 }
 
 TEST(PvdCollection, ListsEveryFileAddedSoFar) {
-  TempDir dir;
+  ScratchDir dir;
   std::filesystem::create_directories(dir / "snapshots");
   const World world = small_world();
   PvdCollection pvd(dir / "grains.pvd");

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -27,7 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path run_loaded(const std::string& name, double mu_grains, double mu_walls, int seed = 1) {
+ScratchDir run_loaded(const std::string& name, double mu_grains, double mu_walls, int seed = 1) {
   const std::vector<std::string> o{fmt::format("simulation.seed={}", seed),
       "shear_box.grain_count=700", "shear_box.width=0.03", "shear_box.shear_plane=0.008", "shear_box.height=0.04",
       "shear_box.consolidation=0.3", "shear_box.shear_distance=2e-3", "shear_box.lid.normal_stress=1000.0",
@@ -36,11 +35,11 @@ fs::path run_loaded(const std::string& name, double mu_grains, double mu_walls, 
   return run_config("normal-load.toml", o, "load_" + name);
 }
 
-nlohmann::json results(const fs::path& dir) { return read_summary(dir)["shear_results"]; }
+nlohmann::json results(const ScratchDir& dir) { return read_summary(dir.path())["shear_results"]; }
 
 // One run serves three checks (each run costs about half a minute).
 TEST(NormalLoad, LidHoldsItsStressAndThePaperFrictionGivesTheFrictionOfDisks) {
-  const fs::path dir = run_loaded("paper_friction", 1.0, 0.5);
+  const ScratchDir dir = run_loaded("paper_friction", 1.0, 0.5);
   const CsvTable t((dir / "timeseries.csv").string());
   const auto d = t.numbers("shear_displacement_mm"), stress = t.numbers("lid_stress_Pa");
   int bins = 0;

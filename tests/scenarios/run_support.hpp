@@ -1,28 +1,25 @@
 #pragma once
 // Running a shear-box configuration of configs/ for a test, and reading its summary.
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "scenarios/shear_box_run.hpp"
+#include "scratch_files.hpp"
 
 namespace shearbox::test {
 
-// Runs configs/<config> with the overrides into a temporary folder named after the test and
-// this process (ctest runs a file's tests side by side), and returns the folder.
-inline std::filesystem::path run_config(const std::string& config, const std::vector<std::string>& overrides,
-                                        const std::string& name) {
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / fmt::format("shearbox_test_{}_{}", name, ::getpid());
+// Runs configs/<config> with the overrides into a scratch folder, and returns the folder (removed
+// when the caller lets it go).
+inline ScratchDir run_config(const std::string& config, const std::vector<std::string>& overrides,
+                             const std::string& name) {
+  ScratchDir out(name);
   const ShearBoxScene box = load_shear_box(std::filesystem::path(SHEARBOX_SOURCE_DIR) / "configs" / config, overrides);
   RunOptions options;
-  options.out = out;
+  options.out = out.path();
   options.force = true;
   options.quiet = true;
   run_shear_box(box, options);

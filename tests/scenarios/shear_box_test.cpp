@@ -8,7 +8,6 @@
 #include <fstream>
 #include <numbers>
 #include <regex>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -30,23 +29,23 @@ std::vector<std::string> reduced_box(double dt) {
           "shear_box.record.snapshots_at=[0.0, 5e-4, 1e-3]", "shear_box.record.snapshot_every=2.5e-4"};
 }
 
-fs::path run(const std::string& name, double dt) { return run_config("paper.toml", reduced_box(dt), name); }
+ScratchDir run(const std::string& name, double dt) { return run_config("paper.toml", reduced_box(dt), name); }
 
-nlohmann::json summary(const fs::path& dir) { return read_summary(dir); }
+nlohmann::json summary(const ScratchDir& dir) { return read_summary(dir.path()); }
 
 class ReducedShearBox : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { dir_ = new fs::path(run("paper_step", 1e-4)); }
+  static void SetUpTestSuite() { dir_ = new ScratchDir(run("paper_step", 1e-4)); }
   static void TearDownTestSuite() { delete dir_; }
-  static fs::path* dir_;
+  static ScratchDir* dir_;
 };
-fs::path* ReducedShearBox::dir_ = nullptr;
+ScratchDir* ReducedShearBox::dir_ = nullptr;
 
 TEST_F(ReducedShearBox, NoGrainLeavesTheBox) {
   const CsvTable index((*dir_ / "snapshots/index.csv").string());
   const double r = 0.5e-3, W = 0.02;
   for (const std::string& i : index.text.at("index")) {
-    const CsvTable grains(fmt::format("{}/snapshots/grains_{:04d}.csv", dir_->string(), std::stoi(i)));
+    const CsvTable grains(fmt::format("{}/snapshots/grains_{:04d}.csv", dir_->path().string(), std::stoi(i)));
     for (std::size_t k = 0; k < grains.rows; ++k) {
       const double x = std::stod(grains.text.at("x_m")[k]), y = std::stod(grains.text.at("y_m")[k]);
       // Inside the union of the boxes (the lower one moves at most 1 mm) and above the floor.
@@ -114,7 +113,7 @@ TEST_F(ReducedShearBox, SnapshotContactsSumToTheTimeSeries) {
     std::size_t k = 0;
     while (k < t.rows && std::abs(times[k] - time) > 1e-9) ++k;
     if (k == t.rows || t.text.at("stage")[k] != "shear") continue;
-    const CsvTable contacts(fmt::format("{}/snapshots/contacts_{:04d}.csv", dir_->string(), std::stoi(index.text.at("index")[s])));
+    const CsvTable contacts(fmt::format("{}/snapshots/contacts_{:04d}.csv", dir_->path().string(), std::stoi(index.text.at("index")[s])));
     double up = 0, down = 0;
     for (std::size_t c = 0; c < contacts.rows; ++c) {
       if (contacts.text.at("kind")[c] != "grain") continue;
@@ -158,7 +157,7 @@ TEST_F(ReducedShearBox, SummaryFindsACriticalFailure) {
 }
 
 TEST(ReducedShearBoxConverged, MomentumBalanceAndEnergyBudgetsClose) {
-  const fs::path dir = run("converged", 2.5e-5);
+  const ScratchDir dir = run("converged", 2.5e-5);
   const nlohmann::json s = summary(dir);
   EXPECT_LT(s["momentum_balance"]["relative_error"].get<double>(), 0.01);
   EXPECT_LT(s["energy_budget"]["consolidation"]["relative_error"].get<double>(), 0.01);
