@@ -24,7 +24,7 @@ CLAIMS = {
     6: "Shear force follows the upper-box contact-force sum: Pearson r > 0.7, and r > 0.3 with "
        "the linear trends removed.",
     7: "After the failure grains pass from the upper into the lower box: the net downward "
-       "crossing rate over [f, f + 0.5 mm] exceeds that over [f - 0.5 mm, f].",
+       "crossing rate over (f, f + 0.5 mm] exceeds that over (f - 0.5 mm, f].",
 }
 
 SURFACE_COLUMNS = 3            # claim 1: columns averaged at each wall
@@ -42,6 +42,9 @@ SIGNIFICANCE = 2.0             # claim 5: standard errors
 R_RAW = 0.7                    # claim 6
 R_DETRENDED = 0.3              # claim 6
 CROSSING_WINDOW_MM = 0.5       # claim 7
+# Claim 7's rates are counts over spans that sum the rows' displacements, so two windows of 0.5 mm
+# each come out a few 1e-12 mm apart: equal counts must not make one rate "exceed" the other.
+RATE_TOLERANCE = 1e-9          # relative
 
 
 def result(claim_id, measured, threshold, holds, note=""):
@@ -343,23 +346,27 @@ def claim6(run):
 
 # --- 7. grains pass down after the failure ------------------------------------------------------
 def crossing_rate(d, net, lo, hi):
-    """Net downward crossings per mm over rows ending in (lo, hi]; each row covers the shear
-    from the previous row's displacement (0 for the first)."""
+    """Net downward crossings over rows ending in (lo, hi], per mm, their count and the shear
+    those rows cover; each row covers the shear from the previous row's displacement (0 for the
+    first)."""
     d = np.asarray(d, dtype=float)
     widths = np.diff(np.concatenate([[0.0], d]))
     rows = (d > lo + EDGE_MM) & (d <= hi + EDGE_MM)
     span = float(np.sum(widths[rows]))
-    return (float(np.sum(np.asarray(net)[rows])) / span if span > 0 else float("nan")), span
+    count = float(np.sum(np.asarray(net)[rows]))
+    return (count / span if span > 0 else float("nan")), count, span
 
 
 def crossing_test(d, down, up, f):
     net = np.asarray(down, dtype=float) - np.asarray(up, dtype=float)
-    before, span_before = crossing_rate(d, net, f - CROSSING_WINDOW_MM, f)
-    after, span_after = crossing_rate(d, net, f, f + CROSSING_WINDOW_MM)
+    before, net_before, span_before = crossing_rate(d, net, f - CROSSING_WINDOW_MM, f)
+    after, net_after, span_after = crossing_rate(d, net, f, f + CROSSING_WINDOW_MM)
     measured = {"f_mm": f, "net_down_per_mm_before": before, "net_down_per_mm_after": after,
+                "net_down_before": net_before, "net_down_after": net_after,
                 "span_before_mm": span_before, "span_after_mm": span_after}
-    threshold = {"net_down_per_mm_after": "> net_down_per_mm_before"}
-    return measured, threshold, bool(after > before)
+    threshold = {"net_down_per_mm_after": "> net_down_per_mm_before (beyond round-off)"}
+    holds = after > before + RATE_TOLERANCE * max(abs(before), abs(after))
+    return measured, threshold, bool(holds)
 
 
 def claim7(run):

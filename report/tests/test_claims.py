@@ -3,6 +3,8 @@ contradict it (tests/synthetic.py DOCTORED), with the other claims untouched."""
 
 import unittest
 
+import numpy as np
+
 from shearbox_report import claims, results
 
 from . import synthetic
@@ -61,6 +63,19 @@ class SevenClaims(unittest.TestCase):
         path = self.folder.join("lower_rising")
         synthetic.write_run(path, with_snapshots=False, lower_slope=+1.5)
         self.assertFalse(claims.evaluate(results.Run(path))[3]["holds"])
+
+    def test_claim7_equal_counts_over_windows_apart_by_round_off_fail(self):
+        # The paper run of session 27: one net crossing down in each window, the windows' spans
+        # 0.4999999999999867 and 0.49999999999919886 mm: rates of 2.0000000000000533 and
+        # 2.0000000000032045 a mm, which a bare ">" called a rise.
+        d = np.array([1.59, 1.6, 2.09, 2.1, 2.5899999999992])
+        down, up = np.array([0, 0, 1, 0, 1]), np.zeros(5)
+        measured, _, holds = claims.crossing_test(d, down, up, 1.59 + 0.5)
+        self.assertEqual((measured["net_down_before"], measured["net_down_after"]), (1.0, 1.0))
+        self.assertNotEqual(measured["span_before_mm"], measured["span_after_mm"])
+        self.assertFalse(holds)
+        down[-1] = 2  # one grain more after f: a real rise
+        self.assertTrue(claims.crossing_test(d, down, up, 1.59 + 0.5)[2])
 
     def test_claim5_porosity_flat_fails(self):
         path = self.folder.join("porosity_flat")
