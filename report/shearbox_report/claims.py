@@ -42,6 +42,7 @@ SIGNIFICANCE = 2.0             # claim 5: standard errors
 R_RAW = 0.7                    # claim 6
 R_DETRENDED = 0.3              # claim 6
 CROSSING_WINDOW_MM = 0.5       # claim 7
+END_DROP_SHARE = 0.5           # claim 4's note: the run ends in a drop of this share of f's or more
 # Claim 7's rates are counts over spans that sum the rows' displacements, so two windows of 0.5 mm
 # each come out a few 1e-12 mm apart: equal counts must not make one rate "exceed" the other.
 RATE_TOLERANCE = 1e-9          # relative
@@ -261,9 +262,33 @@ def claim4(run):
     summary_drop = run.summary.get("critical_failure", {}).get("drop_fraction")
     if summary_drop is not None:
         measured["drop_fraction_summary"] = summary_drop
-    note = "" if agree else ("summary.json f = %.3f mm but the time series' largest drop is at "
-                             "%.3f mm" % (f, recomputed["f_mm"]))
-    return result(4, measured, threshold, holds, note)
+    notes = [] if agree else ["summary.json f = %.3f mm but the time series' largest drop is at "
+                              "%.3f mm" % (f, recomputed["f_mm"])]
+    end = ending_drop(d, upper)
+    measured.update(end)
+    if end["drop_at_end_N_per_m"] >= END_DROP_SHARE * measured["drop_N_per_m"] > 0:
+        notes.append("the run ends while the upper sum falls: %.3g N/m (%.1f %%) since %.3f mm, "
+                     "%.0f %% of the drop at f, so f could move if the shear went on"
+                     % (end["drop_at_end_N_per_m"], 100 * end["drop_at_end_fraction"],
+                        end["drop_at_end_from_mm"],
+                        100 * end["drop_at_end_N_per_m"] / measured["drop_N_per_m"]))
+    return result(4, measured, threshold, holds, "; ".join(notes))
+
+
+def ending_drop(d, upper):
+    """How far the upper sum has fallen at the last row from its highest row in the last
+    DROP_WINDOW_MM of shear: a failure under way when the run ends, which the search for the
+    largest drop cannot judge whole."""
+    d, upper = np.asarray(d, dtype=float), np.asarray(upper, dtype=float)
+    if len(d) < 2:
+        return {"drop_at_end_N_per_m": 0.0, "drop_at_end_fraction": 0.0,
+                "drop_at_end_from_mm": float(d[-1]) if len(d) else float("nan")}
+    tail = np.flatnonzero(d >= d[-1] - DROP_WINDOW_MM - EDGE_MM)
+    peak = int(tail[np.argmax(upper[tail])])
+    drop = float(upper[peak] - upper[-1])
+    return {"drop_at_end_N_per_m": drop,
+            "drop_at_end_fraction": drop / upper[peak] if upper[peak] else float("nan"),
+            "drop_at_end_from_mm": float(d[peak])}
 
 
 # --- 5. loss of interlocking --------------------------------------------------------------------

@@ -106,35 +106,81 @@ def fig3(run):
 
 
 # --- Fig. 4 ------------------------------------------------------------------------------------
-def fig4(run):
-    """Grain velocity vectors at the snapshot nearest the critical failure, whole bed and close."""
+def upper_speeds(run, grains):
+    """Speeds and centres (mm) of the upper box's grains: above the shear plane, between its
+    walls (the probes' fast-grain sample, docs/outputs.md)."""
+    g = run.geometry
+    upper = ((grains["y_m"] > g.shear_plane_y_m) & (grains["x_m"] > g.left_x_m)
+             & (grains["x_m"] < g.left_x_m + g.width_m))
+    speed = np.hypot(grains["vx_m_per_s"][upper], grains["vy_m_per_s"][upper])
+    return speed, grains["x_m"][upper] * MM, grains["y_m"][upper] * MM
+
+
+def burst_snapshot(run):
+    """The snapshot of the drop after f, (f, trough], whose upper-box grains move fastest (the
+    largest 95th-percentile speed): the failure as it happens. f itself is the peak before the
+    drop, when the bed is still quiet (the dense snapshots are 0.01 mm apart, the burst lasts a
+    few of them). Falls back to the snapshot nearest f when none lies in the drop."""
     f = claims.failure_mm(run)
-    index = snapshots.nearest(run, f)
+    trough = claims.drop_at(run.shear("shear_displacement_mm"),
+                            run.shear("contact_force_sum_upper_N_per_m"), f)["trough_mm"]
+    d = run.snapshots["shear_displacement_mm"]
+    best, best_p95 = None, -1.0
+    for k in np.flatnonzero((d > f + 1e-9) & (d <= trough + 1e-9)):
+        index = int(run.snapshots["index"][k])
+        grains = run.grains(index)
+        if grains is None:
+            continue
+        speed = upper_speeds(run, grains)[0]
+        p95 = float(np.percentile(speed, 95)) if len(speed) else 0.0
+        if p95 > best_p95:
+            best, best_p95 = index, p95
+    return best if best is not None else snapshots.nearest(run, f)
+
+
+def fastest_centroid(run, grains):
+    """The centroid (mm) of the fastest 5 % of the upper box's grains."""
+    speed, x, y = upper_speeds(run, grains)
+    if not len(speed):
+        return run.geometry.left_x_m * MM, run.geometry.shear_plane_y_m * MM
+    top = np.argsort(speed)[-max(1, len(speed) // 20):]
+    return float(np.mean(x[top])), float(np.mean(y[top]))
+
+
+def fig4(run):
+    """Grain velocity vectors at the fastest moment of the critical failure, whole bed and close
+    to its fastest grains."""
+    f = claims.failure_mm(run)
+    index = burst_snapshot(run)
     grains = run.grains(index)
     s = snapshots.displacement_of(run, index)
     fig, axes = style.new_figure(12, 5, 1, 2, gridspec_kw={"width_ratios": [3, 2]})
-    cf = run.summary.get("critical_failure", {})
-    x = cf.get("x_m") if isinstance(cf.get("x_m"), (int, float)) else run.geometry.left_x_m
-    y = cf.get("y_m") if isinstance(cf.get("y_m"), (int, float)) else run.geometry.shear_plane_y_m
-    centre = (x * MM, y * MM)
+    centre = fastest_centroid(run, grains)
     speed = np.hypot(grains["vx_m_per_s"], grains["vy_m_per_s"])
+    g = run.geometry
     for k, ax in enumerate(axes.flat):
         draw_disks(ax, grains, style.DISK_GREY, alpha=0.6)
-        draw_box(ax, run.geometry, s)
+        draw_box(ax, g, s)
         arrows = ax.quiver(grains["x_m"] * MM, grains["y_m"] * MM, grains["vx_m_per_s"] * MM,
                            grains["vy_m_per_s"] * MM, speed * MM, cmap="viridis", angles="xy",
-                           scale_units="xy", scale=_arrow_scale(speed, run.geometry.diameter_m),
+                           scale_units="xy", scale=_arrow_scale(speed, g.diameter_m),
                            width=0.002 if k == 0 else 0.004)
-        frame(ax, run.geometry, bed_top_mm(grains) + 4)
+        frame(ax, g, bed_top_mm(grains) + 4)
         if k == 1:
-            ax.set_xlim(centre[0] - 12, centre[0] + 12)
+            # 24 mm across, kept inside the box (the lower box may have moved right by s).
+            left, right = g.left_x_m * MM - 1, (g.left_x_m + g.width_m) * MM + s + 1
+            x0 = min(max(centre[0] - 12, left), max(right - 24, left))
+            ax.set_xlim(x0, x0 + 24)
             ax.set_ylim(max(centre[1] - 10, -1), centre[1] + 10)
-            ax.set_title("(b) close to the failure, (x, y) = (%.1f, %.1f) mm" % centre)
+            ax.set_title("(b) around the fastest 5 %% of the upper box, (%.1f, %.1f) mm" % centre)
         else:
             ax.plot(*centre, marker="o", mfc="none", mec="red", ms=18, mew=1.5)
-            ax.set_title("(a) whole bed at %.3f mm (f = %.3f mm)" % (s, f))
+            ax.set_title("(a) whole bed at %.3f mm, the fastest moment of the drop after f = %.3f mm"
+                         % (s, f), fontsize="medium")
     fig.colorbar(arrows, ax=axes.flat[1], label="grain speed (mm/s)")
-    fig.suptitle("Fig. 4: velocity distribution around the critical failure")
+    fig.suptitle("Fig. 4: velocity distribution during the critical failure (arrows: the 99th "
+                 "percentile speed, %.2g mm/s, is 3 grain diameters long)"
+                 % (float(np.percentile(speed, 99)) * MM if len(speed) else 0.0))
     return fig
 
 
@@ -146,14 +192,15 @@ def _arrow_scale(speed, diameter_m):
 
 # --- Figs 5 and 6 ------------------------------------------------------------------------------
 def contact_segments(grains, contacts):
-    """Segments between the centres of touching grains (to the contact point for a wall) and the
-    contacts' force magnitudes, in mm and N/m."""
+    """Segments between the centres of touching grains (to the contact point for a wall), in mm,
+    the contacts' force magnitudes, N/m, and which contacts they are (indices into `contacts`:
+    those whose grains are all in the snapshot)."""
     position = {int(i): (x, y) for i, x, y in zip(grains["id"], grains["x_m"], grains["y_m"])}
-    segments, forces = [], []
+    segments, forces, drawn = [], [], []
     kinds = contacts.get("kind", np.array(["grain"] * len(contacts["i"]), dtype=object))
     magnitude = np.hypot(contacts["fx_N_per_m"], contacts["fy_N_per_m"])
-    for kind, i, j, px, py, force in zip(kinds, contacts["i"], contacts["j"], contacts["x_m"],
-                                         contacts["y_m"], magnitude):
+    for k, (kind, i, j, px, py, force) in enumerate(zip(kinds, contacts["i"], contacts["j"],
+                                                        contacts["x_m"], contacts["y_m"], magnitude)):
         a = position.get(int(i))
         if a is None:
             continue
@@ -162,7 +209,8 @@ def contact_segments(grains, contacts):
             continue
         segments.append([(a[0] * MM, a[1] * MM), (b[0] * MM, b[1] * MM)])
         forces.append(force)
-    return segments, np.array(forces)
+        drawn.append(k)
+    return segments, np.array(forces), drawn
 
 
 def fig5(run):
@@ -173,7 +221,7 @@ def fig5(run):
     fig, axes = bed_figure(run.geometry, bed_top_mm(grains) + 4, 1, 10)
     ax = axes[0, 0]
     draw_disks(ax, grains, style.DISK_GREY, alpha=0.35)
-    segments, forces = contact_segments(grains, contacts)
+    segments, forces, _ = contact_segments(grains, contacts)
     top = float(forces.max()) if len(forces) else 1.0
     ax.add_collection(LineCollection(segments, linewidths=0.2 + 3.0 * forces / top,
                                      colors="#1a1a1a"))
@@ -185,26 +233,52 @@ def fig5(run):
     return fig
 
 
+def contact_keys(contacts):
+    """Each contact's identity: its kind, and its grain and the other grain or wall (two grains
+    in the order of their ids: a snapshot names a pair's grains in the engine's order, which the
+    neighbour lists' rebuilds change)."""
+    kinds = contacts.get("kind", np.array(["grain"] * len(contacts["i"]), dtype=object))
+    keys = []
+    for kind, i, j in zip(kinds, contacts["i"], contacts["j"]):
+        i, j = int(i), int(j)
+        keys.append((str(kind), min(i, j), max(i, j)) if str(kind) == "grain" else (str(kind), i, j))
+    return keys
+
+
 def fig6(run):
-    """The contact network just before and just after the critical failure."""
+    """The contact network just before and just after the critical failure, with the contacts
+    that opened in between (red, in (a)) and those that formed (blue, in (b)): the paper reads
+    the failure as the network cut near a side wall."""
     f, before, after = failure_snapshots(run)
+    keys = {index: set(contact_keys(run.contacts(index))) for index in (before, after)
+            if index is not None}
     fig, axes = bed_figure(run.geometry, bed_top_mm(run.grains(before)) + 4, 2)
-    for ax, index, name in ((axes[0, 0], before, "(a) before"), (axes[0, 1], after, "(b) after")):
+    panels = ((axes[0, 0], before, after, "(a) before", "opened by (b)", "#c0392b"),
+              (axes[0, 1], after, before, "(b) after", "formed since (a)", "#2471a3"))
+    for ax, index, other, name, change, colour in panels:
         if index is None:
             ax.set_axis_off()
             continue
         grains, contacts = run.grains(index), run.contacts(index)
         s = snapshots.displacement_of(run, index)
-        segments, _ = contact_segments(grains, contacts)
-        ax.add_collection(LineCollection(segments, linewidths=0.4, colors="#1a1a1a"))
+        segments, _, drawn = contact_segments(grains, contacts)
+        every = contact_keys(contacts)
+        ids = [every[k] for k in drawn]
+        changed = np.array([other is not None and key not in keys[other] for key in ids], bool)
+        grain_count = sum(1 for key in ids if key[0] == "grain")
+        ax.add_collection(LineCollection([seg for seg, c in zip(segments, changed) if not c],
+                                         linewidths=0.4, colors="#1a1a1a"))
+        ax.add_collection(LineCollection([seg for seg, c in zip(segments, changed) if c],
+                                         linewidths=1.2, colors=colour))
         draw_box(ax, run.geometry, s)
         frame(ax, run.geometry, bed_top_mm(grains) + 4,
-              "%s: %.3f mm, %d contacts" % (name, s, len(segments)))
+              "%s: %.3f mm, %d grain and %d wall contacts;\n%d %s (%s)"
+              % (name, s, grain_count, len(ids) - grain_count, int(changed.sum()), change,
+                 "red" if colour == "#c0392b" else "blue"))
     fig.suptitle("Fig. 6: contact network around the critical failure (f = %.3f mm)" % f)
     return fig
 
 
-# --- beyond the paper --------------------------------------------------------------------------
 def surface_profiles(run):
     """Free surface at 0, 2 and 4 mm (the change Figs 3b-d show), relative to the shear plane."""
     fig, axes = style.new_figure(8, 4)

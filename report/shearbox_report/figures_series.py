@@ -80,7 +80,8 @@ def fig8(sets):
         ax.set_ylabel("upper sum of contact forces (N/m)", color=style.COLOURS["upper"])
         twin.set_ylabel(name + (" (-)" if "porosity" in column else " (count)"), color=colour)
         twin.grid(False)
-        ax.legend(handles=[h for h in handles if h is not None], loc="upper left")
+        # On the twin, which is drawn last: on `ax` its curves ran over the legend.
+        twin.legend(handles=[h for h in handles if h is not None], loc="upper left", framealpha=0.9)
     axes[1, 0].set_xlabel(style.DISPLACEMENT_LABEL)
     axes[0, 0].set_title("Fig. 8: sum of contact forces and interlocking in the upper box "
                          "(shaded: [f - 0.87 mm, f])")
@@ -109,7 +110,7 @@ def fig9(sets):
         mark_failure(ax, rs, ls)
     ax.set_xlabel(style.DISPLACEMENT_LABEL)
     ax.set_ylabel("upper sum of contact forces (N/m)", color=style.COLOURS["upper"])
-    twin.set_ylabel("force on the upper box (N/m)")
+    twin.set_ylabel("horizontal force (N/m)")
     twin.grid(False)
     # Below the axes: the four curves fill the plot, a legend inside would hide one.
     ax.legend(handles=[h for h in handles if h is not None], loc="upper center",
@@ -125,7 +126,7 @@ ENERGY_TERMS = [
     ("energy_dissipated_tangential_J_per_m", "dissipated: tangential dashpots", "#17a589"),
     ("energy_lost_at_opening_J_per_m", "lost at opening", "#7d3c98"),
     ("energy_gravitational_J_per_m", "change: gravitational", "#d68910"),
-    ("energy_elastic_J_per_m", "change: elastic", "#a04000"),
+    ("energy_elastic_J_per_m", "change: elastic", "#e84393"),
     ("energy_kinetic_J_per_m", "change: kinetic", "#5d6d7e"),
     ("energy_residual_J_per_m", "closing error", "#aaaaaa"),
 ]

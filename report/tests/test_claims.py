@@ -16,6 +16,25 @@ NEEDS_SNAPSHOTS = {1, 2}
 LIGHT_SNAPSHOTS = dict(snapshot_step_mm=0.5, dense_failure=False)
 
 
+class SeriesOnly:
+    """A run of the shear stage's upper and lower sums only, with a drop of 60 N/m at f_mm."""
+
+    def __init__(self, d, upper, f_mm):
+        upper = upper.copy()
+        after = (d > f_mm) & (d <= f_mm + 0.1)
+        upper[after] -= 60.0
+        self.columns = {"shear_displacement_mm": d, "contact_force_sum_upper_N_per_m": upper,
+                        "contact_force_sum_lower_N_per_m": 300.0 - 10.0 * d}
+        self.summary = {"critical_failure": {"shear_displacement_mm": f_mm}}
+        self.f_mm = f_mm
+
+    def shear(self, column):
+        return self.columns[column]
+
+    def failure_mm(self):
+        return self.f_mm
+
+
 class SevenClaims(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -76,6 +95,22 @@ class SevenClaims(unittest.TestCase):
         self.assertFalse(holds)
         down[-1] = 2  # one grain more after f: a real rise
         self.assertTrue(claims.crossing_test(d, down, up, 1.59 + 0.5)[2])
+
+    def test_claim4_notes_a_run_that_ends_in_a_drop(self):
+        d = np.linspace(0.0, 4.0, 401)
+        upper = 400.0 + 30.0 * d
+        end = claims.ending_drop(d, upper)
+        self.assertAlmostEqual(end["drop_at_end_N_per_m"], 0.0)  # rising to the end
+        upper[d > 3.9] -= 60.0 * (d[d > 3.9] - 3.9) / 0.1  # a fall of about 57 N/m from 3.90 mm
+        end = claims.ending_drop(d, upper)
+        self.assertAlmostEqual(end["drop_at_end_from_mm"], 3.9)
+        self.assertAlmostEqual(end["drop_at_end_N_per_m"], upper[390] - upper[-1])
+        self.assertAlmostEqual(end["drop_at_end_fraction"], end["drop_at_end_N_per_m"] / upper[390])
+        self.assertNotIn("ends while", self.base[3]["note"])
+        note = claims.claim4(SeriesOnly(d, upper, f_mm=2.0))["note"]
+        self.assertIn("ends while the upper sum falls", note)  # 57 N/m against 60 at f
+        upper[d > 3.9] = upper[390]  # a level end: no note
+        self.assertNotIn("ends while", claims.claim4(SeriesOnly(d, upper, f_mm=2.0))["note"])
 
     def test_claim5_porosity_flat_fails(self):
         path = self.folder.join("porosity_flat")

@@ -1,0 +1,67 @@
+"""The choices behind Figs 4 and 6: the moment of the failure drawn, and the contacts that
+opened and formed across it."""
+
+import unittest
+
+import numpy as np
+
+from shearbox_report import claims, figures_bed, results, snapshots
+
+from . import synthetic
+from .helpers import TemporaryFolder
+
+
+class FailureFigures(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = TemporaryFolder("figures-bed-")
+        synthetic.write_run(cls.folder.join("run"))
+        cls.bed = results.Run(cls.folder.join("run"))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.folder.remove()
+
+    def drop(self):
+        f = claims.failure_mm(self.bed)
+        trough = claims.drop_at(self.bed.shear("shear_displacement_mm"),
+                                self.bed.shear("contact_force_sum_upper_N_per_m"), f)["trough_mm"]
+        return f, trough
+
+    def test_fig4_draws_the_fastest_snapshot_of_the_drop(self):
+        f, trough = self.drop()
+        d = self.bed.snapshots["shear_displacement_mm"]
+        in_drop = [int(self.bed.snapshots["index"][k])
+                   for k in np.flatnonzero((d > f + 1e-9) & (d <= trough + 1e-9))]
+        self.assertGreater(len(in_drop), 2)
+        # Make one snapshot of the drop, not the first, the fastest by far in the upper box.
+        chosen = in_drop[len(in_drop) // 2]
+        grains = self.bed.grains(chosen)
+        grains["vx_m_per_s"] = grains["vx_m_per_s"] + 0.05
+        self.assertEqual(figures_bed.burst_snapshot(self.bed), chosen)
+        self.assertNotEqual(chosen, snapshots.nearest(self.bed, f))
+
+    def test_fig4_centres_on_the_fastest_twentieth_of_the_upper_box(self):
+        index = snapshots.nearest(self.bed, 1.0)
+        grains = {k: np.array(v, dtype=float) for k, v in self.bed.grains(index).items()}
+        g = self.bed.geometry
+        upper = np.flatnonzero(grains["y_m"] > g.shear_plane_y_m)
+        fast = upper[:max(1, len(upper) // 20)]
+        grains["vx_m_per_s"][:] = 0.0
+        grains["vy_m_per_s"][:] = 0.0
+        grains["vy_m_per_s"][fast] = 1.0
+        grains["vy_m_per_s"][grains["y_m"] <= g.shear_plane_y_m] = 5.0  # the lower box: ignored
+        x, y = figures_bed.fastest_centroid(self.bed, grains)
+        self.assertAlmostEqual(x, float(np.mean(grains["x_m"][fast])) * 1e3)
+        self.assertAlmostEqual(y, float(np.mean(grains["y_m"][fast])) * 1e3)
+
+    def test_fig6_keys_name_a_pair_whichever_grain_comes_first(self):
+        contacts = {"kind": np.array(["grain", "grain", "wall"], dtype=object),
+                    "i": np.array([3, 7, 7]), "j": np.array([7, 3, 1])}
+        keys = figures_bed.contact_keys(contacts)
+        self.assertEqual(keys[0], keys[1])
+        self.assertEqual(keys[2], ("wall", 7, 1))
+
+
+if __name__ == "__main__":
+    unittest.main()
