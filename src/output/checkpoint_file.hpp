@@ -14,8 +14,9 @@ namespace shearbox {
 // 2: contact sets as structure of arrays, pairs in colour order; 3: the regions' split is kept;
 // 4: the neighbour skin and the step its list was built at; 5: the dashpot forces the implicit
 // scheme's extrapolated warm start keeps; 7: the shear box's failure tracker keeps its states as
-// snapshots' records (output/snapshot_state.hpp), not copies of the World
-inline constexpr std::uint32_t kCheckpointVersion = 7;
+// snapshots' records (output/snapshot_state.hpp), not copies of the World; 8: the shear box keeps
+// each row's fast-grain speed beside its centroid (the failure's burst, summary.json)
+inline constexpr std::uint32_t kCheckpointVersion = 8;
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, of another version or
 // of another run. The program turns it into exit code 2 (nothing was run).

@@ -27,6 +27,8 @@ class FailureTracker {
   bool found() const { return best_.peak_index < x_.size() && best_.drop > 0.0; }
   const Drop& best() const { return best_; }
   double displacement() const { return found() ? x_[best_.peak_index] : 0.0; }
+  // Where the drop ends (m): its lowest row within the window after the peak.
+  double trough_displacement() const { return found() ? x_[best_.trough_index] : 0.0; }
   // The kept states around the best peak, by displacement (m).
   const std::map<double, SnapshotState>& dense_states() const { return dense_; }
 

@@ -44,8 +44,8 @@ void ShearBoxProbes::save(ByteWriter& out) const {
   out.put_vector(upper_);
   for (double d : {upper_window_.x0, upper_window_.y0, upper_window_.x1, upper_window_.y1}) out.put(d);
   out.put(shearing_);
-  for (double d : {interval_start_time_, last_upper_sum_, last_fast_centroid_.x, last_fast_centroid_.y, balance_abs_residual_,
-                   balance_abs_terms_, lid_start_y_})
+  for (double d : {interval_start_time_, last_upper_sum_, last_fast_.p95, last_fast_.centroid.x, last_fast_.centroid.y,
+                   balance_abs_residual_, balance_abs_terms_, lid_start_y_})
     out.put(d);
   const Stresses& st = last_stresses_;
   for (double d : {st.wall, st.upper_box, st.plane, st.normal_plane, st.lid, st.lid_displacement, st.inertial}) out.put(d);
@@ -69,8 +69,8 @@ void ShearBoxProbes::load(ByteReader& in) {
   upper_ = std::move(upper);
   for (double* d : {&upper_window_.x0, &upper_window_.y0, &upper_window_.x1, &upper_window_.y1}) *d = in.get<double>();
   shearing_ = in.get_bool();
-  for (double* d : {&interval_start_time_, &last_upper_sum_, &last_fast_centroid_.x, &last_fast_centroid_.y,
-                    &balance_abs_residual_, &balance_abs_terms_, &lid_start_y_})
+  for (double* d : {&interval_start_time_, &last_upper_sum_, &last_fast_.p95, &last_fast_.centroid.x,
+                    &last_fast_.centroid.y, &balance_abs_residual_, &balance_abs_terms_, &lid_start_y_})
     *d = in.get<double>();
   Stresses& st = last_stresses_;
   for (double* d : {&st.wall, &st.upper_box, &st.plane, &st.normal_plane, &st.lid, &st.lid_displacement, &st.inertial})
@@ -335,7 +335,7 @@ std::vector<CsvValue> ShearBoxProbes::row(const World& world, const std::string&
     r.emplace_back(v);
 
   last_upper_sum_ = in.sum_upper / n;
-  last_fast_centroid_ = in.fast_centroid;
+  last_fast_ = {in.fast_p95, in.fast_centroid};
   interval_ = Interval{};
   interval_.wall_force.assign(world.walls().size(), {});
   interval_.momentum_start = momentum_now;

@@ -31,9 +31,14 @@ class ShearBoxProbes {
   // The row of the interval that ends now; starts the next interval.
   std::vector<CsvValue> row(const World& world, const std::string& stage, double shear_displacement);
 
-  // Of the last row: what the critical-failure search follows, and where the fast grains were.
+  // Of the last row: what the critical-failure search follows, and how fast the fastest grains
+  // of the upper box went and where they were.
+  struct FastGrains {
+    double p95 = 0.0;  // the interval's largest 95th-percentile speed, m/s
+    Vec2 centroid{};   // of the fastest 5 % at that moment, m
+  };
   double last_upper_sum() const { return last_upper_sum_; }
-  Vec2 last_fast_centroid() const { return last_fast_centroid_; }
+  FastGrains last_fast_grains() const { return last_fast_; }
   double upper_window_top() const { return upper_window_.y1; }
   // Accumulated over the shear stage: sum of |residual| and of |terms| of the momentum balance.
   double balance_residual_sum() const { return balance_abs_residual_; }
@@ -89,7 +94,7 @@ class ShearBoxProbes {
   bool shearing_ = false;
   double interval_start_time_ = 0.0;
   double last_upper_sum_ = 0.0;
-  Vec2 last_fast_centroid_{};
+  FastGrains last_fast_;
   double balance_abs_residual_ = 0.0, balance_abs_terms_ = 0.0;
   double lid_start_y_ = 0.0;
   Stresses last_stresses_;

@@ -175,7 +175,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
 
   ShearBoxProbes probes(spec, box.walls, world);
   FailureTracker failure(spec.failure_window, spec.failure_halfwidth, spec.failure_every);
-  std::vector<std::pair<double, Vec2>> fast_centroids;
+  std::vector<std::pair<double, ShearBoxProbes::FastGrains>> fast_rows;  // by row: displacement (m), fast grains
 
   const double dt = scene.settings.dt;
   const Stage* shear_stage = nullptr;
@@ -216,12 +216,9 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       lid.load(*resume);
       results.load(*resume);
       failure.load(*resume);
-      fast_centroids.resize(std::size_t(resume->get<std::uint64_t>()));
-      for (auto& [d, c] : fast_centroids) {
-        d = resume->get<double>();
-        c.x = resume->get<double>();
-        c.y = resume->get<double>();
-      }
+      fast_rows.resize(std::size_t(resume->get<std::uint64_t>()));
+      for (auto& [d, fast] : fast_rows)
+        for (double* v : {&d, &fast.p95, &fast.centroid.x, &fast.centroid.y}) *v = resume->get<double>();
       saved_snapshots = SnapshotLog::read(*resume);
       restore_file_lengths(*resume, options.out);
     });
@@ -244,8 +241,9 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     lid.save(out);
     results.save(out);
     failure.save(out);
-    out.put(std::uint64_t(fast_centroids.size()));
-    for (const auto& [d, c] : fast_centroids) out.put(d), out.put(c.x), out.put(c.y);
+    out.put(std::uint64_t(fast_rows.size()));
+    for (const auto& [d, fast] : fast_rows)
+      for (double v : {d, fast.p95, fast.centroid.x, fast.centroid.y}) out.put(v);
     snapshots.save(out);
     put_file_lengths(out, options.out, outputs);
     write_checkpoint(options.out, out.data());
@@ -327,7 +325,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       const double d = shear_displacement();
       series.row(probes.row(world, "shear", d));
       failure.add(d, probes.last_upper_sum(), [&](SnapshotState& kept) { capture_box(world, spec, kept); });
-      fast_centroids.emplace_back(d, probes.last_fast_centroid());
+      fast_rows.emplace_back(d, probes.last_fast_grains());
       results.add(d, probes.last_stresses());
     }
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
@@ -357,23 +355,30 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   nlohmann::json critical = nullptr;
   if (failure.found()) {
     for (const auto& [d, state] : failure.dense_states()) snapshots.write(state, d, "failure");
-    const double f = failure.displacement();
-    // Where: the fast grains' centroid in the rows just after the peak, while the sum drops.
-    Vec2 where{};
-    double best_gap = INFINITY;
-    for (const auto& [d, c] : fast_centroids)
-      if (d > f && d - f < best_gap) {
-        best_gap = d - f;
-        where = c;
-      }
+    const double f = failure.displacement(), trough = failure.trough_displacement();
+    // Where it starts: the fast grains' centroid in the first row after the peak. Where it is
+    // fastest: the row of the drop, (f, trough], whose fast grains went fastest (the burst; the
+    // grains run inwards from where it started, and the peak row itself is still quiet).
+    const auto start = std::find_if(fast_rows.begin(), fast_rows.end(), [&](const auto& row) { return row.first > f; });
+    auto burst = start;
+    for (auto it = start; it != fast_rows.end() && it->first <= trough; ++it)
+      if (it->second.p95 > burst->second.p95) burst = it;
     const double near = 10.0 * spec.diameter();
-    const std::string wall = where.x < near ? "left" : where.x > spec.width - near ? "right" : "neither";
+    auto wall_near = [&](Vec2 p) { return p.x < near ? "left" : p.x > spec.width - near ? "right" : "neither"; };
+    const Vec2 where = start != fast_rows.end() ? start->second.centroid : Vec2{};
     critical = {{"shear_displacement_mm", f * 1e3},
                 {"drop_N_per_m", failure.best().drop},
                 {"drop_fraction", failure.best().drop_fraction},
+                {"trough_shear_displacement_mm", trough * 1e3},
                 {"x_m", where.x},
                 {"y_m", where.y},
-                {"near_wall", wall}};
+                {"near_wall", wall_near(where)}};
+    if (burst != fast_rows.end())
+      critical["burst"] = {{"shear_displacement_mm", burst->first * 1e3},
+                           {"speed_p95_m_per_s", burst->second.p95},
+                           {"x_m", burst->second.centroid.x},
+                           {"y_m", burst->second.centroid.y},
+                           {"near_wall", wall_near(burst->second.centroid)}};
   }
 
   RunResult result;

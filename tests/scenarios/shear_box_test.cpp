@@ -156,6 +156,36 @@ TEST_F(ReducedShearBox, SummaryFindsACriticalFailure) {
             s["wall_time_s"].get<double>());
 }
 
+// Where the failure starts is the first row after its peak; its burst is the row of the drop
+// (f, trough] whose upper-box grains went fastest: both as timeseries.csv has them.
+TEST_F(ReducedShearBox, FailuresStartAndBurstAreRowsOfItsDrop) {
+  const nlohmann::json c = summary(*dir_)["critical_failure"];
+  ASSERT_TRUE(c.is_object());
+  const double f = c["shear_displacement_mm"].get<double>(), trough = c["trough_shear_displacement_mm"].get<double>();
+  ASSERT_GT(trough, f);
+  const CsvTable t((*dir_ / "timeseries.csv").string());
+  const auto d = t.numbers("shear_displacement_mm"), p95 = t.numbers("fast_speed_p95_m_per_s"),
+             x = t.numbers("fast_centroid_x_m"), y = t.numbers("fast_centroid_y_m");
+  std::size_t start = t.rows, fastest = t.rows;
+  for (std::size_t k = 0; k < t.rows; ++k) {
+    if (t.text.at("stage")[k] != "shear" || d[k] <= f + 1e-12 || d[k] > trough + 1e-12) continue;
+    if (start == t.rows) start = k;
+    if (fastest == t.rows || p95[k] > p95[fastest]) fastest = k;
+  }
+  ASSERT_LT(start, t.rows);
+  EXPECT_DOUBLE_EQ(c["x_m"].get<double>(), x[start]);
+  EXPECT_DOUBLE_EQ(c["y_m"].get<double>(), y[start]);
+  const nlohmann::json& b = c["burst"];
+  ASSERT_TRUE(b.is_object());
+  EXPECT_NEAR(b["shear_displacement_mm"].get<double>(), d[fastest], 1e-9);
+  EXPECT_DOUBLE_EQ(b["speed_p95_m_per_s"].get<double>(), p95[fastest]);
+  EXPECT_DOUBLE_EQ(b["x_m"].get<double>(), x[fastest]);
+  EXPECT_DOUBLE_EQ(b["y_m"].get<double>(), y[fastest]);
+  const double near = 10 * 1e-3, width = 0.02;
+  const std::string wall = x[fastest] < near ? "left" : x[fastest] > width - near ? "right" : "neither";
+  EXPECT_EQ(b["near_wall"].get<std::string>(), wall);
+}
+
 TEST(ReducedShearBoxConverged, MomentumBalanceAndEnergyBudgetsClose) {
   const ScratchDir dir = run("converged", 2.5e-5);
   const nlohmann::json s = summary(dir);
