@@ -46,6 +46,7 @@ int command_run(const CommandOptions& o) {
     run.out = o.out.empty() ? std::filesystem::path("results") / box.scene.name : o.out;
     run.force = o.force;
     run.quiet = o.quiet;
+    run.parallel_runs = o.threads;
     const EnsembleResult e = run_ensemble(config, o.overrides, parse_seeds(o.seeds), run);
     std::printf("%s: %zu realisations in %.1f s\nresults: %s (seed_*/, ensemble.csv, ensemble.json)\n", box.scene.name.c_str(),
                 e.runs.size(), e.wall_time_s, e.out.string().c_str());

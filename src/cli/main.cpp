@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", opt.out, "output folder (default: results/<config name>/)");
   run->add_option("--set", opt.overrides, "override a value: section.key=value (repeatable)");
   run->add_flag("--force", opt.force, "replace the contents of a non-empty output folder");
-  run->add_option("--threads", opt.threads, "threads to use (0: all cores, one thread or two chosen as the machine allows; results do not depend on it)");
+  run->add_option("--threads", opt.threads, "threads to use (0: all cores, one thread or two chosen as the machine allows; results do not depend on it); with --seeds, realisations at once, one thread each")
+      ->check(CLI::Range(0, 1024));
   run->add_flag("--quiet", opt.quiet, "no progress output");
   run->add_option("--seeds", opt.seeds, "run N realisations (or a comma-separated list of seeds)");
 
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
   CLI::App* resume = app.add_subcommand("resume", "continue an interrupted run from DIR/checkpoint.bin (docs/checkpoints.md)");
   resume->add_option("dir", opt.out, "results folder of the interrupted run")->required();
   resume->add_flag("--previous", opt.previous, "start from the previous checkpoint, DIR/checkpoint.prev.bin");
-  resume->add_option("--threads", opt.threads, "threads to use (0: all cores, one thread or two chosen as the machine allows; results do not depend on it)");
+  resume->add_option("--threads", opt.threads, "threads to use (0: all cores, one thread or two chosen as the machine allows; results do not depend on it)")
+      ->check(CLI::Range(0, 1024));
   resume->add_flag("--quiet", opt.quiet, "no progress output");
   resume->add_option("--stop-after-steps", opt.stop_after_steps, "")->group("");
 
@@ -53,6 +55,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--self-weight", opt.self_weight, "a run without lid (e.g. results/paper) to show beside the series");
   sweep->add_flag("--force", opt.force, "replace the contents of a non-empty output folder");
   sweep->add_flag("--quiet", opt.quiet, "no progress output");
+  sweep->add_option("--threads", opt.threads, "runs at once on this machine, one thread each (0: one a core; under mpirun one a rank)")
+      ->check(CLI::Range(0, 1024));
 
   CLI::App* report = app.add_subcommand("report", "figures and the paper's claims from a run's results");
   report->add_option("results", opt.out, "results folder of a run")->required();

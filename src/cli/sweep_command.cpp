@@ -24,6 +24,7 @@ int command_sweep(const CommandOptions& o, int argc, char** argv) {
   run.out = o.out.empty() ? std::filesystem::path("results") / (o.config.stem().string() + "-sweep") : o.out;
   run.force = o.force;
   run.quiet = o.quiet;
+  run.parallel_runs = o.threads;
   int rank = 0, ranks = 1;
 #ifdef SHEARBOX_HAVE_MPI
   // Only under a launcher: a plain run stays free of MPI start-up.

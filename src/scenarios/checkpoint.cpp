@@ -90,6 +90,12 @@ void restore_file_lengths(ByteReader& in, const std::filesystem::path& dir) {
 
 RunResult resume_run(const std::filesystem::path& dir, bool previous, bool quiet) {
   const std::filesystem::path file = previous ? previous_checkpoint_path(dir) : checkpoint_path(dir);
+  // A run writes summary.json as it ends: its checkpoints (every checkpoint_every steps) are then
+  // of a finished run, and resuming one would only compute its tail again over the results.
+  if (std::filesystem::exists(dir / "summary.json"))
+    throw CheckpointError(fmt::format("{}: refused: the run in {} is complete ({} is written as a run ends); "
+                                      "there is nothing to resume",
+                                      file.string(), dir.string(), (dir / "summary.json").string()));
   const std::string payload = read_checkpoint(file);
   ByteReader in(payload);
   CheckpointHeader h;

@@ -1,6 +1,8 @@
 #include "scenarios/ensemble.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -28,17 +30,27 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
     char* end = nullptr;
-    const unsigned long long v = std::strtoull(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0')
-      throw UsageError(fmt::format("--seeds '{}': give a count (4) or a list of seeds (3,7,11)", text));
+    errno = 0;
+    // strtoull takes "-1" as 2^64 - 1: only digits are a seed.
+    const bool digits = !item.empty() && item.find_first_not_of("0123456789") == std::string::npos;
+    const unsigned long long v = digits ? std::strtoull(item.c_str(), &end, 10) : 0;
+    if (!digits || errno == ERANGE)
+      throw UsageError(fmt::format("--seeds '{}': '{}' is not a count (4) or a seed (3,7,11): whole numbers from 0 "
+                                   "to 18446744073709551615", text, item));
     seeds.push_back(v);
   }
   if (seeds.size() == 1 && text.find(',') == std::string::npos) {
     const std::uint64_t n = seeds[0];
-    if (n == 0 || n > 10000) throw UsageError(fmt::format("--seeds {}: the count must be from 1 to 10000", n));
+    if (n == 0 || n > 10000) throw UsageError(fmt::format("--seeds {}: the count must be from 1 to 10000", text));
     seeds.clear();
     for (std::uint64_t s = 1; s <= n; ++s) seeds.push_back(s);
   }
+  // Each seed has its folder, seed_<seed>: one given twice would be two runs writing one folder.
+  std::vector<std::uint64_t> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end());
+  if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+    throw UsageError(fmt::format("--seeds '{}': seed {} is given twice (each seed runs once, into seed_{}/)", text, *twice,
+                                 *twice));
   return seeds;
 }
 
@@ -80,7 +92,8 @@ EnsembleResult run_ensemble(const std::filesystem::path& config, const std::vect
       }
     }
   };
-  const unsigned cores = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), unsigned(seeds.size())));
+  const unsigned wanted = options.parallel_runs > 0 ? unsigned(options.parallel_runs) : std::thread::hardware_concurrency();
+  const unsigned cores = std::max(1u, std::min<unsigned>(wanted, unsigned(seeds.size())));
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < cores; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();

@@ -12,6 +12,9 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Makes `dir` an empty folder. A non-empty one is emptied only with `force`, and only when all it
+// holds is what shearbox writes (a run's, series' or report's files); a folder that cannot be
+// made is a UsageError naming it.
 void prepare_output_dir(const std::filesystem::path& dir, bool force);
 
 }  // namespace shearbox

@@ -12,6 +12,7 @@ struct RunOptions {
   std::filesystem::path out;
   bool force = false;  // replace a non-empty output folder
   bool quiet = false;  // no progress output
+  int parallel_runs = 0;  // a series (--seeds, sweep): how many runs at once, one thread each (0: one a core)
 };
 
 struct RunResult {

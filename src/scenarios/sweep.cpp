@@ -16,6 +16,10 @@
 
 namespace shearbox {
 
+namespace {
+std::string stress_folder(double kpa) { return fmt::format("sigma_{:g}kPa", kpa); }
+}  // namespace
+
 std::vector<double> parse_stresses(const std::string& text) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -27,6 +31,14 @@ std::vector<double> parse_stresses(const std::string& text) {
     out.push_back(v);
   }
   if (out.empty()) throw UsageError("--normal-stress: give at least one stress in kPa");
+  // Each stress has its folder, sigma_<stress>kPa: two stresses of one folder would be two runs
+  // writing it.
+  for (std::size_t a = 0; a < out.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (stress_folder(out[a]) == stress_folder(out[b]))
+        throw UsageError(fmt::format("--normal-stress '{}': {} and {} kPa would both run into {}/ (give each stress "
+                                     "once, and stresses that differ in their first 6 digits)",
+                                     text, out[b], out[a], stress_folder(out[a])));
   return out;
 }
 
@@ -34,7 +46,7 @@ std::vector<SweepItem> sweep_items(const SweepPlan& plan) {
   std::vector<SweepItem> items;
   for (double s : plan.normal_stress_kpa)
     for (std::uint64_t seed : plan.seeds)
-      items.push_back({s, seed, std::filesystem::path(fmt::format("sigma_{:g}kPa", s)) / fmt::format("seed_{}", seed)});
+      items.push_back({s, seed, std::filesystem::path(stress_folder(s)) / fmt::format("seed_{}", seed)});
   return items;
 }
 
@@ -77,7 +89,9 @@ void run_sweep(const SweepPlan& plan, const RunOptions& options, int rank, int r
       }
     }
   };
-  const unsigned cores = ranks > 1 ? 1u : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = ranks > 1 ? 1u
+                         : std::max(1u, options.parallel_runs > 0 ? unsigned(options.parallel_runs)
+                                                                  : std::thread::hardware_concurrency());
   std::vector<std::thread> pool;
   for (unsigned t = 0; t < std::min<std::size_t>(cores, std::max<std::size_t>(mine.size(), 1)); ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();

@@ -88,6 +88,13 @@ std::uint32_t material_index(const Scene& scene, ConfigTable& table, const std::
 void read_simulation(ConfigTable& root, Scene& scene) {
   if (auto sim = root.table("simulation")) {
     scene.name = sim->text("name", scene.name);
+    // The name is the default results folder, results/<name>/: a path there would write, and with
+    // --force empty, another folder.
+    if (scene.name.empty() || scene.name == "." || scene.name == ".." ||
+        scene.name.find_first_of("/\\") != std::string::npos)
+      sim->error("name", fmt::format("is \"{}\": a name must be non-empty, not \".\" or \"..\", and hold no '/' or "
+                                     "'\\' (it names the results folder, results/<name>/)",
+                                     scene.name));
     scene.settings.dt = sim->required_number("time_step", Range::positive());
     scene.time_step_line = sim->line_of("time_step");
     scene.settings.gravity = sim->vec2("gravity", {0.0, -9.81});

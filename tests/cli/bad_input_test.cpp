@@ -172,6 +172,10 @@ const std::vector<BadInput> rows = {
      {"'neighbor.skin_max'", "0.0001", "0.0002"}},
     {"neighbor_rebuild_interval_zero", {}, paper, {"neighbor.rebuild_interval=0"},
      {"'neighbor.rebuild_interval'", "is 0", "1"}},
+    // The name is the default results folder: a path there would write (and with --force empty) another.
+    {"name_empty", {}, settling, {"simulation.name=\"\""}, {"'simulation.name': is \"\": a name must be non-empty"}},
+    {"name_a_path", {}, settling, {"simulation.name=\"../elsewhere\""},
+     {"'simulation.name': is \"../elsewhere\"", "hold no '/'"}},
     // Found by the fuzzer: a [[shear_box]] array instead of the [shear_box] table was read as a table.
     {"shear_box_as_array_of_tables", {{"[[stages]]", "[[shear_box]]\nwidth = 0.05\n\n[[stages]]"}}, "", {},
      {"{file}:", "'shear_box': must be a table ([shear_box]), got"}},
@@ -280,15 +284,61 @@ TEST(BadInput, StepBeyondTheLimitRunsWhenTheSceneSaysWarn) {
 TEST(BadInput, NonEmptyOutputFolderIsRefusedWithoutForce) {
   ScratchDir dir;
   write_text(dir / "scene.toml", base_scene);
-  std::filesystem::create_directories(dir / "out");
-  write_text(dir / "out" / "keep.txt", "precious");
+  const ProgramResult first = run_program({"run", "scene.toml", "--out", "out", "--quiet"}, dir.path());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  write_text(dir / "out" / "summary.json", "an old run's");
   const ProgramResult r = run_program({"run", "scene.toml", "--out", "out", "--quiet"}, dir.path());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
-  EXPECT_EQ(read_text(dir / "out" / "keep.txt"), "precious");
+  EXPECT_EQ(read_text(dir / "out" / "summary.json"), "an old run's");
+  // A results folder's contents are replaced with --force.
   const ProgramResult forced = run_program({"run", "scene.toml", "--out", "out", "--quiet", "--force"}, dir.path());
   EXPECT_EQ(forced.exit_code, 0) << forced.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "keep.txt"));
+  EXPECT_NE(read_text(dir / "out" / "summary.json"), "an old run's");
+}
+
+// --force replaces what shearbox wrote, nothing else: not the configuration being run, not a
+// user's files, and the refusal names the file and deletes nothing.
+TEST(BadInput, ForceKeepsAFolderThatIsNotAResultsFolder) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir / "project");
+  write_text(dir / "project" / "scene.toml", base_scene);
+  write_text(dir / "project" / "notes.txt", "precious");
+  const ProgramResult r =
+      run_program({"run", "project/scene.toml", "--out", "project", "--quiet", "--force"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("is not a shearbox output"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(dir / "project" / "notes.txt"), "precious");
+  EXPECT_EQ(read_text(dir / "project" / "scene.toml"), base_scene);
+}
+
+TEST(BadInput, OutputFolderThatCannotBeMadeIsNamed) {
+  ScratchDir dir;
+  write_text(dir / "scene.toml", base_scene);
+  write_text(dir / "afile", "");
+  const ProgramResult r = run_program({"run", "scene.toml", "--out", "afile/sub", "--quiet"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("output folder 'afile/sub' cannot be created"), std::string::npos) << r.output;
+}
+
+// A series runs each seed or stress into a folder of its own: given twice, two runs would write
+// one folder at once. Refused before anything runs.
+TEST(BadInput, ASeriesThatNamesARunTwiceIsRefused) {
+  ScratchDir dir;
+  const std::string config = std::string(SHEARBOX_SOURCE_DIR) + "/configs/";
+  const ProgramResult seeds = run_program({"run", config + "paper.toml", "--seeds", "3,1,3", "--out", "e"}, dir.path());
+  EXPECT_EQ(seeds.exit_code, 2) << seeds.output;
+  EXPECT_NE(seeds.output.find("--seeds '3,1,3': seed 3 is given twice"), std::string::npos) << seeds.output;
+  const ProgramResult negative = run_program({"run", config + "paper.toml", "--seeds", "-1", "--out", "e"}, dir.path());
+  EXPECT_EQ(negative.exit_code, 2) << negative.output;
+  EXPECT_NE(negative.output.find("'-1' is not a count"), std::string::npos) << negative.output;
+  const ProgramResult stresses =
+      run_program({"sweep", config + "normal-load.toml", "--normal-stress", "1,2,1.0000001", "--out", "s"}, dir.path());
+  EXPECT_EQ(stresses.exit_code, 2) << stresses.output;
+  EXPECT_NE(stresses.output.find("1 and 1.0000001 kPa would both run into sigma_1kPa/"), std::string::npos)
+      << stresses.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "e"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "s"));
 }
 
 }  // namespace

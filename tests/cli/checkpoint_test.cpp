@@ -97,5 +97,22 @@ TEST(Checkpoint, CorruptedOrTruncatedIsRefusedAndPreviousKept) {
   expect_resume_matches(dir.path(), {"--previous"});
 }
 
+// A finished run keeps its last checkpoints (checkpoint_every): resuming one would compute its
+// tail again over the results. Refused, and nothing touched.
+TEST(Checkpoint, FinishedRunIsNotResumed) {
+  ScratchDir dir;
+  ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
+  ASSERT_TRUE(fs::exists(dir / "A/checkpoint.bin"));
+  const std::string summary = read_text(dir / "A/summary.json"), walls = read_text(dir / "A/walls.csv");
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"resume", "A", "--quiet"},
+                                               std::vector<std::string>{"resume", "A", "--previous", "--quiet"}}) {
+    const ProgramResult r = run_program(args, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("is complete"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(read_text(dir / "A/summary.json"), summary);
+  EXPECT_EQ(read_text(dir / "A/walls.csv"), walls);
+}
+
 }  // namespace
 }  // namespace shearbox::test
