@@ -1,12 +1,15 @@
 """python3 -m shearbox_report RESULTS_DIR [--compare OTHER_DIR ...] [--out DIR]
 
 RESULTS_DIR holding sweep.json (a series of `shearbox sweep`) gets the series report instead:
-coulomb.json, figures/ and sweep.html."""
+coulomb.json, figures/ and sweep.html. A folder it cannot use (missing, empty, not a shear-box
+run, an unreadable summary) gives one line `shearbox report: <folder>: <problem>` on stderr and
+exit code 2."""
 
 import argparse
 import sys
 
 from . import report, sweep, sweep_report
+from .results import InputError
 
 
 def main(argv=None):
@@ -20,8 +23,17 @@ def main(argv=None):
                         help="runs drawn beside it (e.g. the converged-step run)")
     parser.add_argument("--out", default=None, help="output folder (default RESULTS_DIR/report)")
     args = parser.parse_args(argv)
-    if sweep.is_sweep(args.results_dir):
-        return main_sweep(args)
+    try:
+        if sweep.is_sweep(args.results_dir):
+            return main_sweep(args)
+        return main_run(args)
+    except InputError as error:
+        # A wrong folder is the user's to fix: one line, no traceback (a bug still raises).
+        print("shearbox report: %s" % error, file=sys.stderr)
+        return 2
+
+
+def main_run(args):
     out_dir, combined, figures = report.build(args.results_dir, args.compare, args.out)
     for entry in combined:
         seeds = (" (%d of %d seeds)" % (entry["holds_in_seeds"], entry["seeds"])

@@ -19,6 +19,19 @@ def seed_folders(path):
     return [folder for _, folder in sorted(found)]
 
 
+def not_a_run(path):
+    """Why a folder is neither a shear-box run nor an ensemble of them, in a few words."""
+    names = set(os.listdir(path))
+    if "sweep.json" in names:
+        return "a series (sweep.json): report it on its own, not beside a run"
+    if "energy.csv" in names:
+        return ("a general scene run (energy.csv, no timeseries.csv): the report draws shear-box "
+                "runs only")
+    if not names:
+        return "empty folder: no timeseries.csv and no seed_N/ run folders"
+    return "not a shear-box run: no timeseries.csv and no seed_N/ run folders"
+
+
 def band(runs, values_of):
     """Mean and spread over runs of a shear-stage quantity values_of(run), on the first run's
     displacement grid: (d, mean, low, high); low and high are None for one run. The band is
@@ -46,14 +59,17 @@ class RunSet:
 
     def __init__(self, path):
         self.path = os.path.abspath(path)
+        if not os.path.exists(self.path):
+            raise results.InputError(path, "no such folder")
+        if not os.path.isdir(self.path):
+            raise results.InputError(path, "not a folder")
         seeds = seed_folders(self.path)
         if seeds:
             self.runs = [results.Run(folder) for folder in seeds]
         elif results.is_run(self.path):
             self.runs = [results.Run(self.path)]
         else:
-            raise FileNotFoundError("%s holds neither timeseries.csv nor seed_N/ run folders"
-                                    % self.path)
+            raise results.InputError(path, not_a_run(self.path))
         self.is_ensemble = bool(seeds)
         self.name = os.path.basename(self.path.rstrip(os.sep))
         self._claims = None

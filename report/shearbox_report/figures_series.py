@@ -133,8 +133,9 @@ ENERGY_TERMS = [
 
 
 def since_shear_start(column):
-    """A cumulative or state energy counted from the start of shear (the last consolidation
-    row), so the curves show where the boxes' work in the shear stage goes."""
+    """A cumulative or state energy counted from the start of shear (the last row before it, of
+    consolidation or, with a lid, loading), so the curves show where the boxes' work in the shear
+    stage goes."""
     def values(run):
         if not run.has(column):
             return None

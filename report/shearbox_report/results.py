@@ -17,11 +17,24 @@ DEFAULTS = {
 }
 
 
+class InputError(Exception):
+    """A folder the report cannot use (missing, not a run, an empty or unreadable file): the
+    command line prints `shearbox report: <folder>: <problem>` and exits with code 2."""
+
+    def __init__(self, folder, problem):
+        super().__init__("%s: %s" % (folder, problem))
+        self.folder = folder
+        self.problem = problem
+
+
 def read_table(path):
     """A CSV file of docs/outputs.md as {column: array}; numeric columns as float, others as str."""
     with open(path, newline="") as handle:
         reader = csv.reader(handle)
-        header = [name.strip() for name in next(reader)]
+        first = next(reader, None)
+        if first is None:
+            raise InputError(os.path.dirname(path), "%s is empty" % os.path.basename(path))
+        header = [name.strip() for name in first]
         rows = [row for row in reader if row]
     columns = {}
     for k, name in enumerate(header):
@@ -107,7 +120,10 @@ class Run:
         if not os.path.exists(path):
             return {}
         with open(path) as handle:
-            return json.load(handle)
+            try:
+                return json.load(handle)
+            except ValueError as error:
+                raise InputError(self.path, "summary.json is not valid JSON (%s)" % error) from None
 
     def _read_text(self, name):
         path = os.path.join(self.path, name)
@@ -136,7 +152,8 @@ class Run:
         return column in self.series
 
     def column(self, column, stage=None):
-        """A time-series column, optionally only the rows of one stage ('shear' or 'consolidation')."""
+        """A time-series column, optionally only the rows of one stage ('consolidation',
+        'loading' with a lid, or 'shear')."""
         values = self.series[column]
         if stage is None:
             return values

@@ -275,7 +275,12 @@ class Sweep:
     def __init__(self, path):
         self.path = os.path.abspath(path)
         with open(os.path.join(self.path, "sweep.json")) as handle:
-            self.spec = json.load(handle)
+            try:
+                self.spec = json.load(handle)
+            except ValueError as error:
+                raise results.InputError(path, "sweep.json is not valid JSON (%s)" % error) from None
+        if not isinstance(self.spec, dict):
+            raise results.InputError(path, "sweep.json is not a JSON object")
         self.name = os.path.basename(self.path.rstrip(os.sep))
         self.config = self.spec.get("config", self.name)
         self.runs, self.rows, self.missing = [], [], []

@@ -10,6 +10,7 @@ import traceback
 from . import figures_sweep, style, sweep
 from .html import CSS, esc, figure_block, number, table
 from .report import plain
+from .results import InputError
 
 FIGURES = [
     ("tau_sigma", "Coulomb line: shear stress against normal stress",
@@ -193,7 +194,7 @@ def build(sweep_dir, out_dir=None):
     """Write coulomb.json, figures/ and sweep.html; returns (out_dir, coulomb document, figures)."""
     sw = sweep.Sweep(sweep_dir)
     if not sw.rows:
-        raise FileNotFoundError("%s/sweep.json lists no run folder that exists" % sw.path)
+        raise InputError(sweep_dir, "sweep.json lists no run folder that exists")
     out_dir = os.path.abspath(out_dir or os.path.join(sw.path, "report"))
     os.makedirs(out_dir, exist_ok=True)
     fits, _ = sw.fits()

@@ -165,5 +165,67 @@ class ReportOfARun(unittest.TestCase):
         self.assertAlmostEqual(self.claims[2]["measured"]["b_per_window"][0], slope, places=9)
 
 
+class ReportOfAWrongFolder(unittest.TestCase):
+    """A folder the report cannot use is the user's mistake: exit code 2 and one line naming the
+    folder, no traceback; a bug inside the report still raises."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = TemporaryFolder("report-wrong-")
+        cls.run_dir = cls.folder.join("paper")
+        synthetic.write_run(cls.run_dir, snapshot_step_mm=1.0, dense_failure=False)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.folder.remove()
+
+    def assert_input_error(self, process, folder):
+        self.assertEqual(process.returncode, 2, process.stderr)
+        self.assertNotIn("Traceback", process.stderr)
+        lines = process.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, process.stderr)
+        self.assertTrue(lines[0].startswith("shearbox report: %s: " % folder), lines[0])
+
+    def test_empty_folder(self):
+        empty = self.folder.join("empty")
+        os.makedirs(empty)
+        self.assert_input_error(run_report(empty), empty)
+        self.assertFalse(os.path.exists(os.path.join(empty, "report")))
+
+    def test_missing_folder(self):
+        missing = self.folder.join("nosuch")
+        self.assert_input_error(run_report(missing), missing)
+
+    def test_general_scene_run(self):
+        scene = self.folder.join("bed")
+        os.makedirs(scene)
+        for name in ("energy.csv", "walls.csv", "config.toml"):
+            with open(os.path.join(scene, name), "w") as handle:
+                handle.write("time_s\n0\n" if name.endswith(".csv") else "")
+        with open(os.path.join(scene, "summary.json"), "w") as handle:
+            json.dump({"config": "settling-bed", "steps": 10}, handle)
+        process = run_report(scene)
+        self.assert_input_error(process, scene)
+        self.assertIn("general scene run", process.stderr)
+
+    def test_missing_compare_folder(self):
+        missing = self.folder.join("nosuch-compare")
+        out = self.folder.join("out-compare")
+        self.assert_input_error(run_report(self.run_dir, "--compare", missing, "--out", out), missing)
+        self.assertFalse(os.path.exists(out))
+
+    def test_a_bug_still_raises(self):
+        from shearbox_report import __main__ as entry, report
+
+        def broken(*_):
+            raise KeyError("a bug")
+        saved, report.build = report.build, broken
+        try:
+            with self.assertRaises(KeyError):
+                entry.main([self.run_dir])
+        finally:
+            report.build = saved
+
+
 if __name__ == "__main__":
     unittest.main()
