@@ -1,7 +1,10 @@
 #include "cli/commands.hpp"
 
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -81,12 +84,23 @@ int command_resume(const CommandOptions& o) {
   return 0;
 }
 
+namespace {
+// A word for the shell, whatever it holds (a folder may be named "it's").
+std::string shell_word(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
 int command_report(const CommandOptions& o) {
-  std::string cmd = fmt::format("PYTHONPATH='{}/report' MPLBACKEND=Agg /usr/bin/python3 -m shearbox_report '{}'",
-                                SHEARBOX_SOURCE_DIR, o.out.string());
-  for (const auto& c : o.compare) cmd += fmt::format(" --compare '{}'", c.string());
+  std::string cmd = fmt::format("PYTHONPATH={} MPLBACKEND=Agg /usr/bin/python3 -m shearbox_report {}",
+                                shell_word(std::string(SHEARBOX_SOURCE_DIR) + "/report"), shell_word(o.out.string()));
+  for (const auto& c : o.compare) cmd += " --compare " + shell_word(c.string());
   const int status = std::system(cmd.c_str());
-  return status == 0 ? 0 : 1;
+  // The report says what is wrong with a folder in one line and exits 2 (bad input), as run does.
+  if (status == 0) return 0;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 2 ? 2 : 1;
 }
 
 }  // namespace shearbox

@@ -19,7 +19,7 @@ ShearBoxSpec read_shear_box(ConfigTable& t) {
   s.lip_length = t.number("lip_length", s.lip_length, Range::positive());
   s.direction = t.text("direction", "+x", {"+x", "-x"}) == "-x" ? -1 : +1;
   s.grain_count = std::size_t(t.integer("grain_count", std::int64_t(s.grain_count), Range{0, 1e8, true}));
-  s.radius = t.number("radius", s.radius, Range::positive());
+  s.radius = t.number("radius", s.radius, Range::radius());
   s.radius_spread = t.number("radius_spread", s.radius_spread, Range::between(0.0, 0.9));
   s.fill_top = t.number("fill_top", s.height, Range::positive());
   s.grain_material = t.text("grain_material", s.grain_material);

@@ -29,6 +29,7 @@ const char* type_name(const toml::node& node) {
 
 std::string Range::describe() const {
   const bool lo = std::isfinite(min), hi = std::isfinite(max);
+  if (lo && hi && min_open) return fmt::format("greater than {:g} and at most {:g}", min, max);
   if (lo && hi) return fmt::format("between {:g} and {:g}", min, max);
   if (lo) return fmt::format("{} {:g}", min_open ? "greater than" : "at least", min);
   if (hi) return fmt::format("at most {:g}", max);

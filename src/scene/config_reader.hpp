@@ -23,6 +23,10 @@ struct Range {
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
   static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
   static Range between(double lo, double hi) { return {lo, hi, false}; }
+  // A grain's radius, m: above 0, and small enough that its mass and inertia stay finite numbers
+  // (a radius of 1e200 m passed as positive, then made every energy NaN in the run).
+  static Range radius() { return {0.0, kLargestRadius, true}; }
+  static constexpr double kLargestRadius = 1e3;
   std::string describe() const;
   bool contains(double v) const;
 };

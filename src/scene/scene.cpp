@@ -71,8 +71,8 @@ void read_grain_csv(ConfigTable& t, Scene& scene, const std::filesystem::path& f
       t.error("file", fmt::format("{}:{}: expected {} numbers, got \"{}\"", file.string(), row, columns.size(), line));
       continue;
     }
-    if (!(at(2) > 0.0)) {
-      t.error("file", fmt::format("{}:{}: radius_m is {:g}, must be greater than 0", file.string(), row, at(2)));
+    if (!Range::radius().contains(at(2))) {
+      t.error("file", fmt::format("{}:{}: radius_m is {:g}, must be {}", file.string(), row, at(2), Range::radius().describe()));
       continue;
     }
     scene.grains.add({at(0), at(1)}, {at(3), at(4), at(5)}, at(2), density, material);
@@ -225,14 +225,16 @@ void read_grains(ConfigTable& root, Scene& scene) {
       const Vec2 p = t.required_vec2("position");
       const Vec2 v = t.vec2("velocity", {});
       const double spin = t.number("spin", 0.0);
-      const double r = t.required_number("radius", Range::positive());
+      const double r = t.required_number("radius", Range::radius());
       scene.grains.add({p.x, p.y}, {v.x, v.y, spin}, r, density, material);
     } else if (kind == "csv") {
       const std::string file = t.required_text("file");
       if (!file.empty()) read_grain_csv(t, scene, scene.source.parent_path() / file, material);
     } else {
       RadiusSpec radius;
-      radius.radius = t.required_number("radius", Range::positive());
+      radius.radius = t.required_number("radius", Range::radius());
+      // A refused radius has been said; no grains of it are placed, nor their fit judged.
+      const bool radius_ok = Range::radius().contains(radius.radius);
       radius.spread = t.number("radius_spread", 0.0, Range{0.0, 1.0, false});
       if (radius.spread >= 1.0) t.error("radius_spread", "must be below 1");
       if (kind == "lattice") {
@@ -243,7 +245,7 @@ void read_grains(ConfigTable& root, Scene& scene) {
         const auto ny = std::size_t(t.required_integer("ny", Range{0, 1e8, true}));
         if (double(nx) * double(ny) > 1e8)
           t.error("ny", fmt::format("nx * ny is {:g} grains, must be at most 1e8", double(nx) * double(ny)));
-        else if (spacing < 2.0 * radius.radius * (1.0 + radius.spread))
+        else if (radius_ok && spacing < 2.0 * radius.radius * (1.0 + radius.spread))
           t.error("spacing", fmt::format("is {:g} m, must be at least the largest diameter, {:g} m, or grains overlap",
                                          spacing, 2.0 * radius.radius * (1.0 + radius.spread)));
         add_lattice_grains(scene.grains, lattice == "hex" ? LatticeKind::hex : LatticeKind::square, origin, spacing, nx,
@@ -256,11 +258,17 @@ void read_grains(ConfigTable& root, Scene& scene) {
           t.error("region", "must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0, in m");
           continue;
         }
+        if (!radius_ok) continue;
         const double fill = double(count) * std::numbers::pi * radius.radius * radius.radius /
                             ((region[2] - region[0]) * (region[3] - region[1]));
         const std::size_t placed = add_random_grains(scene.grains, scene.walls, {region[0], region[1], region[2], region[3]},
                                                      count, radius, density, material, rng, attempts);
-        if (placed < count)
+        if (placed == 0 && count > 0)
+          t.error("count", fmt::format("is {}, but no grain of radius {:g} m (radius, line {}) fits in the region "
+                                       "[{:g}, {:g}, {:g}, {:g}] m: enlarge the region or lower the radius",
+                                       count, radius.radius, t.line_of("radius"), region[0], region[1], region[2],
+                                       region[3]));
+        else if (placed < count)
           t.error("count", fmt::format("is {}, but only {} grains fit in the region without overlap (area fraction asked "
                                        "{:.3f}; random placement jams near 0.55): enlarge the region or lower count",
                                        count, placed, fill));

@@ -153,7 +153,7 @@ const std::vector<BadInput> rows = {
      {"'shear_box.grain_material': names the material \"sand\""}},
     {"bad_set_form", {}, paper, {"shear_box.width"}, {"'shear_box.width': must have the form section.key=value"}},
     {"guards_overlap_fraction_zero", {}, settling, {"guards.max_overlap_fraction=0"},
-     {"'guards.max_overlap_fraction': is 0, must be between 0 and 2"}},
+     {"'guards.max_overlap_fraction': is 0, must be greater than 0 and at most 2"}},
     {"guards_domain_malformed", {}, settling, {"guards.domain=[0.0, 1.0, 0.02]"},
      {"'guards.domain': has 3 numbers, must be [x0, y0, x1, y1] with x1 > x0 and y1 > y0"}},
     {"step_beyond_stability_limit", {}, paper, {"simulation.time_step=1e-3"},
@@ -172,6 +172,13 @@ const std::vector<BadInput> rows = {
      {"'neighbor.skin_max'", "0.0001", "0.0002"}},
     {"neighbor_rebuild_interval_zero", {}, paper, {"neighbor.rebuild_interval=0"},
      {"'neighbor.rebuild_interval'", "is 0", "1"}},
+    // A radius passed as positive once made every energy NaN mid-run (exit 1, files half written).
+    {"huge_radius", {}, settling, {"grains.0.radius=1e200"},
+     {"'grains[0].radius': is 1e+200, must be greater than 0 and at most 1000"}},
+    {"radius_no_grain_fits", {}, settling, {"grains.0.radius=0.1"},
+     {"'grains[0].count': is 300, but no grain of radius 0.1 m", "lower the radius"}},
+    {"grain_count_zero", {}, paper, {"shear_box.grain_count=0"},
+     {"'shear_box.grain_count': is 0, must be greater than 0 and at most 1e+08"}},
     // The name is the default results folder: a path there would write (and with --force empty) another.
     {"name_empty", {}, settling, {"simulation.name=\"\""}, {"'simulation.name': is \"\": a name must be non-empty"}},
     {"name_a_path", {}, settling, {"simulation.name=\"../elsewhere\""},
@@ -339,6 +346,17 @@ TEST(BadInput, ASeriesThatNamesARunTwiceIsRefused) {
       << stresses.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "e"));
   EXPECT_FALSE(std::filesystem::exists(dir / "s"));
+}
+
+// The report of a folder that holds no run: one line naming it, exit 2, as for run's bad input.
+TEST(BadInput, ReportOfAFolderWithoutARunSaysSoInOneLine) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir / "it's empty");
+  const ProgramResult r = run_program({"report", "it's empty"}, dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("shearbox report: it's empty: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "it's empty" / "report"));
 }
 
 }  // namespace
