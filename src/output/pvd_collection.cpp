@@ -1,5 +1,6 @@
 #include "output/pvd_collection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -57,7 +58,14 @@ void PvdCollection::write(const std::vector<Entry>& entries) const {
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
-  for (const Entry& e : entries)
+  // ParaView plays a collection in the order of its timesteps and keeps one dataset a timestep:
+  // the datasets in time order (a shear box adds its dense failure snapshots after the run), and
+  // of two at one instant (a regular snapshot that is also a failure one: the same state), the first.
+  std::vector<Entry> in_time = entries;
+  std::stable_sort(in_time.begin(), in_time.end(), [](const Entry& a, const Entry& b) { return a.time_s < b.time_s; });
+  in_time.erase(std::unique(in_time.begin(), in_time.end(), [](const Entry& a, const Entry& b) { return a.time_s == b.time_s; }),
+                in_time.end());
+  for (const Entry& e : in_time)
     fmt::format_to(std::back_inserter(text), "    <DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n",
                    e.time_s, xml_escape(e.file));
   text += "  </Collection>\n</VTKFile>\n";

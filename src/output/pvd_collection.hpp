@@ -7,7 +7,8 @@
 namespace shearbox {
 
 // Rewrites the .pvd atomically on every add(), so that at any moment, even after a crash, it
-// names every dataset written so far and nothing else.
+// names every dataset written so far and nothing else: in time order, one a timestep (the first
+// added at that time).
 class PvdCollection {
  public:
   struct Entry {

@@ -372,5 +372,22 @@ TEST(PvdCollection, ListsEveryFileAddedSoFar) {
   EXPECT_EQ(pvd.entries().size(), 3u);
 }
 
+// ParaView plays the datasets by timestep and keeps one a timestep: a shear box adds its failure
+// snapshots after the run, one of them at the instant of a regular snapshot.
+TEST(PvdCollection, ListsItsDatasetsInTimeOrderOneATimestep) {
+  ScratchDir dir;
+  PvdCollection pvd(dir / "grains.pvd");
+  for (const auto& [time, name] : std::vector<std::pair<double, std::string>>{
+           {0.1, "a.vtp"}, {0.3, "c.vtp"}, {0.2, "b.vtp"}, {0.3, "c_again.vtp"}, {0.25, "b2.vtp"}})
+    pvd.add(time, dir / name);
+  const std::string xml = read_text(dir / "grains.pvd");
+  expect_well_formed(xml);
+  std::vector<std::string> files;
+  for (std::size_t at = 0; (at = xml.find("<DataSet ", at)) != std::string::npos; ++at)
+    files.push_back(attribute(xml.substr(at, xml.find('>', at) - at), "file"));
+  EXPECT_EQ(files, (std::vector<std::string>{"a.vtp", "b.vtp", "b2.vtp", "c.vtp"})) << xml;
+  EXPECT_EQ(pvd.entries().size(), 5u);  // what was added, for a checkpoint
+}
+
 }  // namespace
 }  // namespace shearbox

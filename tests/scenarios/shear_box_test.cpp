@@ -3,11 +3,13 @@
 // agree with each other; at a converged step its momentum balance and energy budgets close.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <regex>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -127,18 +129,30 @@ TEST_F(ReducedShearBox, SnapshotContactsSumToTheTimeSeries) {
   EXPECT_GE(checked, 4);
 }
 
-TEST_F(ReducedShearBox, ParaViewCollectionNamesEverySnapshot) {
+// Every snapshot instant is in the collections once, in time order (ParaView keeps one dataset a
+// timestep); a snapshot at an instant already listed (a failure snapshot that is also a regular
+// one) shows the same state.
+TEST_F(ReducedShearBox, ParaViewCollectionNamesEverySnapshotInstantInOrder) {
+  const CsvTable index((*dir_ / "snapshots/index.csv").string());
+  const auto times = index.numbers("time_s");
+  std::set<double> instants(times.begin(), times.end());
   for (const char* kind : {"grains", "contacts"}) {
     std::ifstream in(*dir_ / (std::string(kind) + ".pvd"));
     const std::string pvd((std::istreambuf_iterator<char>(in)), {});
     std::size_t vtp = 0;
     for (const auto& e : fs::directory_iterator(*dir_ / "snapshots"))
-      if (e.path().extension() == ".vtp" && e.path().filename().string().rfind(kind, 0) == 0) {
-        ++vtp;
-        EXPECT_NE(pvd.find("snapshots/" + e.path().filename().string()), std::string::npos) << e.path();
-      }
-    const CsvTable index((*dir_ / "snapshots/index.csv").string());
+      if (e.path().extension() == ".vtp" && e.path().filename().string().rfind(kind, 0) == 0) ++vtp;
     EXPECT_EQ(vtp, index.rows) << kind;
+    std::vector<double> listed;
+    for (std::size_t at = 0; (at = pvd.find("timestep=\"", at)) != std::string::npos; ++at) {
+      const std::size_t from = at + 10;
+      listed.push_back(std::stod(pvd.substr(from, pvd.find('"', from) - from)));
+      const std::size_t file = pvd.find("file=\"", at) + 6;
+      EXPECT_TRUE(fs::exists(*dir_ / pvd.substr(file, pvd.find('"', file) - file))) << kind;
+    }
+    EXPECT_TRUE(std::is_sorted(listed.begin(), listed.end())) << kind;
+    EXPECT_EQ(std::set<double>(listed.begin(), listed.end()).size(), listed.size()) << kind;
+    EXPECT_EQ(listed.size(), instants.size()) << kind;
   }
 }
 
