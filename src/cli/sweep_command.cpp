@@ -2,9 +2,14 @@
 // series runs on the cores of one machine; under `mpirun -np K` each rank takes every K-th run.
 // Each run is deterministic whatever runs it, so the results are the same either way.
 #include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "scenarios/ensemble.hpp"
+#include "scenarios/load.hpp"
+#include "scenarios/output_dir.hpp"
 #include "scenarios/sweep.hpp"
 
 #ifdef SHEARBOX_HAVE_MPI
@@ -14,6 +19,9 @@
 namespace shearbox {
 
 int command_sweep(const CommandOptions& o, int argc, char** argv) {
+  if (std::filesystem::exists(o.config) && !std::filesystem::is_directory(o.config) && !is_shear_box_config(o.config))
+    throw UsageError(fmt::format("sweep runs shear tests under a lid: {} is not a shear-box configuration (it has no "
+                                 "[shear_box] table)", o.config.string()));
   SweepPlan plan;
   plan.config = o.config;
   plan.overrides = o.overrides;

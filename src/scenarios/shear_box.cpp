@@ -31,15 +31,14 @@ ShearBoxSpec read_shear_box(ConfigTable& t) {
   if (auto lid = t.table("lid")) {
     const std::string mode = lid->text("mode", "none", {"none", "stress", "height"});
     s.lid.mode = mode == "stress" ? LidSpec::Mode::stress : mode == "height" ? LidSpec::Mode::height : LidSpec::Mode::none;
-    s.lid.normal_stress = lid->number("normal_stress", 0.0, Range::non_negative());
+    // A lid that loads needs its stress, above 0; without one the stress is unused.
+    s.lid.normal_stress = s.lid.mode == LidSpec::Mode::none ? lid->number("normal_stress", 0.0, Range::non_negative())
+                                                            : lid->required_number("normal_stress", Range::positive());
     s.lid.loading_time = lid->number("loading_time", s.lid.loading_time, Range::positive());
     s.lid.stiffness_number = lid->number("stiffness_number", s.lid.stiffness_number, Range::positive());
     s.lid.scale_stiffness = lid->boolean("scale_stiffness", s.lid.scale_stiffness);
     s.lid.servo_gain = lid->number("servo_gain", s.lid.servo_gain, Range{0.0, 1.0, true});
     s.lid.max_speed = lid->number("max_speed", s.lid.max_speed, Range::positive());
-    if (s.lid.mode != LidSpec::Mode::none && !(s.lid.normal_stress > 0.0))
-      lid->error("normal_stress", fmt::format("is {:g} Pa: a lid in mode \"{}\" needs a normal stress greater than 0 Pa",
-                                              s.lid.normal_stress, mode));
     lid->finish();
   }
   if (auto r = t.table("record")) {

@@ -10,6 +10,10 @@ toml::table parse_config_file(const std::filesystem::path& file) {
     d.add({file.string(), 0, "", "no such file"});
     throw ConfigError(d);
   }
+  if (std::filesystem::is_directory(file)) {
+    d.add({file.string(), 0, "", "is a folder, not a configuration file (TOML)"});
+    throw ConfigError(d);
+  }
   try {
     return toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {

@@ -57,12 +57,22 @@ std::int64_t ConfigTable::line_of(const std::string& key) const {
   return table_.source().begin.line;
 }
 
+// The --set that gave a node: its own source (apply_override makes "--set ..." a value's source),
+// or, for a table the override made to hold its value, that of a value within.
+static const std::string* override_of(const toml::node& n) {
+  const auto& source = n.source().path;
+  if (source) return source->starts_with("--set ") ? source.get() : nullptr;  // from the file
+  if (const auto* t = n.as_table())
+    for (auto&& [k, child] : *t)
+      if (const std::string* s = override_of(child)) return s;
+  return nullptr;
+}
+
 void ConfigTable::error(const std::string& key, const std::string& message) {
-  // A value given on the command line says so (apply_override makes "--set ..." its source).
+  // A value given on the command line says so.
   std::string from;
   if (const toml::node* n = node_of(table_, key))
-    if (const auto& source = n->source().path; source && source->starts_with("--set "))
-      from = " (given by " + *source + ")";
+    if (const std::string* source = override_of(*n)) from = " (given by " + *source + ")";
   diagnostics_.add({file_, line_of(key), key_path(key), message + from});
 }
 

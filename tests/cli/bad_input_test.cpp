@@ -179,6 +179,10 @@ const std::vector<BadInput> rows = {
      {"'grains[0].count': is 300, but no grain of radius 0.1 m", "lower the radius"}},
     {"grain_count_zero", {}, paper, {"shear_box.grain_count=0"},
      {"'shear_box.grain_count': is 0, must be greater than 0 and at most 1e+08"}},
+    {"lid_stress_negative", {}, "configs/normal-load.toml", {"shear_box.lid.normal_stress=-1000"},
+     {"'shear_box.lid.normal_stress': is -1000, must be greater than 0 (given by --set"}},
+    {"unknown_table_by_set", {}, settling, {"nosuch.key=1"},
+     {"'nosuch': is not a known key here (given by --set nosuch.key=1)"}},
     // The name is the default results folder: a path there would write (and with --force empty) another.
     {"name_empty", {}, settling, {"simulation.name=\"\""}, {"'simulation.name': is \"\": a name must be non-empty"}},
     {"name_a_path", {}, settling, {"simulation.name=\"../elsewhere\""},
@@ -345,6 +349,19 @@ TEST(BadInput, ASeriesThatNamesARunTwiceIsRefused) {
   EXPECT_NE(stresses.output.find("1 and 1.0000001 kPa would both run into sigma_1kPa/"), std::string::npos)
       << stresses.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "e"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "s"));
+}
+
+TEST(BadInput, AFolderOrAGeneralSceneWhereAConfigurationIsNeededIsNamed) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir / "configs");
+  const ProgramResult folder = run_program({"check", "configs"}, dir.path());
+  EXPECT_EQ(folder.exit_code, 2) << folder.output;
+  EXPECT_NE(folder.output.find("configs: is a folder, not a configuration file"), std::string::npos) << folder.output;
+  const ProgramResult sweep = run_program(
+      {"sweep", std::string(SHEARBOX_SOURCE_DIR) + "/" + settling, "--normal-stress", "1", "--out", "s"}, dir.path());
+  EXPECT_EQ(sweep.exit_code, 2) << sweep.output;
+  EXPECT_NE(sweep.output.find("is not a shear-box configuration"), std::string::npos) << sweep.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "s"));
 }
 
