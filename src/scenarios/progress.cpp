@@ -1,5 +1,6 @@
 #include "scenarios/progress.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <unistd.h>
 
@@ -7,9 +8,10 @@
 
 namespace shearbox {
 
-Progress::Progress(double total_time_s, std::uint64_t total_steps, bool quiet)
+Progress::Progress(double total_time_s, std::uint64_t total_steps, bool quiet, std::uint64_t first_step)
     : total_time_(total_time_s),
       total_steps_(total_steps),
+      first_step_(first_step),
       quiet_(quiet),
       terminal_(isatty(fileno(stderr)) != 0),
       start_(std::chrono::steady_clock::now()),
@@ -23,7 +25,7 @@ void Progress::update(const std::string& stage, double time_s, std::uint64_t ste
   if (quiet_ || step % 64 != 0) return;
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = elapsed_s();
-  const double rate = elapsed > 0.0 ? double(step) / elapsed : 0.0;
+  const double rate = elapsed > 0.0 ? double(step - std::min(step, first_step_)) / elapsed : 0.0;
   const double left = rate > 0.0 ? double(total_steps_ - std::min(step, total_steps_)) / rate : 0.0;
   const std::string line = fmt::format("{:<14} t = {:7.4f} of {:.3g} s{}  {:8.0f} steps/s  {:5.0f} s left", stage, time_s,
                                        total_time_, extra.empty() ? "" : "  " + extra, rate, left);

@@ -9,7 +9,8 @@ namespace shearbox {
 
 class Progress {
  public:
-  Progress(double total_time_s, std::uint64_t total_steps, bool quiet);
+  // first_step: the steps done before this process began (a resumed run), left out of the rate.
+  Progress(double total_time_s, std::uint64_t total_steps, bool quiet, std::uint64_t first_step = 0);
   // Call every step or every few; it decides itself when to print.
   void update(const std::string& stage, double time_s, std::uint64_t step, const std::string& extra = "");
   void finish();
@@ -17,7 +18,7 @@ class Progress {
 
  private:
   double total_time_;
-  std::uint64_t total_steps_;
+  std::uint64_t total_steps_, first_step_;
   bool quiet_;
   bool terminal_;
   std::chrono::steady_clock::time_point start_, last_print_;

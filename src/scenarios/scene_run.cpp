@@ -74,7 +74,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
     total_steps += stage_steps(s, dt);
     total_time += s.duration;
   }
-  Progress progress(total_time, total_steps, options.quiet);
+  Progress progress(total_time, total_steps, options.quiet, step);
 
   auto record = [&](const std::string& stage) {
     std::vector<CsvValue> row{world.time(), stage};

@@ -227,7 +227,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   CsvWriter series(options.out / "timeseries.csv", probes.columns(), mode);
   SnapshotLog snapshots(options.out, mode);
   if (resume) snapshots.restore(std::move(saved_snapshots));
-  Progress progress(total_time, total_steps, options.quiet);
+  Progress progress(total_time, total_steps, options.quiet, step);
 
   // A checkpoint at a record boundary (the probes' interval just ended); k: the stage's steps done.
   auto checkpoint = [&](std::uint64_t stage_index, std::uint64_t k, bool in_shear) {
