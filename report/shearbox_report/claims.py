@@ -264,6 +264,14 @@ def claim4(run):
         measured["drop_fraction_summary"] = summary_drop
     notes = [] if agree else ["summary.json f = %.3f mm but the time series' largest drop is at "
                               "%.3f mm" % (f, recomputed["f_mm"])]
+    # The paper has the upper sum at its largest at the failure: reported, not tested (DESIGN.md
+    # tests the slopes before f and the drop).
+    top = int(np.nanargmax(upper)) if len(upper) else 0
+    measured["upper_max_mm"] = float(d[top]) if len(d) else float("nan")
+    measured["upper_max_N_per_m"] = float(upper[top]) if len(upper) else float("nan")
+    if len(d) and abs(d[top] - measured["peak_mm"]) > DROP_WINDOW_MM:
+        notes.append("the upper sum is largest at %.3f mm (%.4g N/m), not at f (%.4g N/m): the paper "
+                     "has its maximum at the failure" % (d[top], upper[top], measured["peak_N_per_m"]))
     end = ending_drop(d, upper)
     measured.update(end)
     if end["drop_at_end_N_per_m"] >= END_DROP_SHARE * measured["drop_N_per_m"] > 0:

@@ -112,6 +112,15 @@ class SevenClaims(unittest.TestCase):
         upper[d > 3.9] = upper[390]  # a level end: no note
         self.assertNotIn("ends while", claims.claim4(SeriesOnly(d, upper, f_mm=2.0))["note"])
 
+    def test_claim4_notes_a_largest_sum_away_from_f(self):
+        d = np.linspace(0.0, 4.0, 401)
+        rising = 400.0 + 30.0 * d  # largest at the end, 2 mm after f
+        verdict = claims.claim4(SeriesOnly(d, rising, f_mm=2.0))
+        self.assertAlmostEqual(verdict["measured"]["upper_max_mm"], 4.0)
+        self.assertIn("largest at 4.000 mm", verdict["note"])
+        peaked = np.where(d <= 2.0, 400.0 + 30.0 * d, 400.0)  # largest at f
+        self.assertNotIn("largest at", claims.claim4(SeriesOnly(d, peaked, f_mm=2.0))["note"])
+
     def test_claim5_porosity_flat_fails(self):
         path = self.folder.join("porosity_flat")
         synthetic.write_run(path, with_snapshots=False, porosity_slope=0.0)
