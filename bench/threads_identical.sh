@@ -32,6 +32,18 @@ run_both() {
       echo "DIFFERENT ($name): $csv with 1 and 2 threads"; cmp "$f" "$work/$name-t2/$csv" || true; status=1
     fi
   done < <(cd "$work/$name-t1" && find . -type f \( -name '*.csv' -o -name '*.vtp' -o -name '*.pvd' \) | sort)
+  # summary.json too, but for its timings (the critical failure, the budgets, the solver's counts).
+  local untimed='import json, sys
+d = json.load(open(sys.argv[1]))
+for k in ("wall_time_s", "neighbor_rebuild_wall_time_s", "recording_wall_time_s", "particle_steps_per_second"):
+    d.pop(k, None)
+print(json.dumps(d, sort_keys=True))'
+  if cmp -s <(/usr/bin/python3 -c "$untimed" "$work/$name-t1/summary.json") \
+            <(/usr/bin/python3 -c "$untimed" "$work/$name-t2/summary.json"); then
+    echo "identical ($name): summary.json but for its timings"
+  else
+    echo "DIFFERENT ($name): summary.json with 1 and 2 threads"; status=1
+  fi
   [[ -f "$work/$name-t1/$expected" ]] || { echo "no $expected written ($name)"; status=1; }
 }
 run_both implicit "$here/threads-check.toml" trajectories.csv

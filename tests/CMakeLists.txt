@@ -29,7 +29,7 @@ foreach(layer engine measure output scene scenarios cli)
     elseif(layer STREQUAL "scenarios")
       set(slow "NormalLoad*:ReducedShearBoxConverged.*")
     elseif(layer STREQUAL "cli")
-      set(slow "ShearBoxCheckpoint.*")
+      set(slow "ShearBoxCheckpoint.*:Checkpoint.Real*")
     endif()
     if(slow)
       gtest_discover_tests(test_${layer} TEST_FILTER "-${slow}" TEST_LIST ${layer}_fast_tests DISCOVERY_TIMEOUT 60

@@ -44,28 +44,36 @@ TEST(Checkpoint, SceneStoppedAndResumedIsBitIdentical) {
   expect_resume_matches(dir.path());
 }
 
-TEST(Checkpoint, RealSigtermThenResume) {
+// A real SIGTERM, and SIGINT: the run checkpoints at its next record and stops with 128 + the
+// signal. The settling lasts 4 s here (40 000 steps, about a second), and the signal is sent at
+// its first checkpoint (step 700): a run that ends with 0 has not heard the signal, a failure.
+void signal_then_resume(int signal, int exit_code) {
   ScratchDir dir;
-  ASSERT_EQ(run_program(scene_args("A"), dir.path()).exit_code, 0);
+  const std::vector<std::string> longer{"--set", "stages.0.duration=4.0", "--threads", "1"};
+  ASSERT_EQ(run_program(with(scene_args("A"), longer), dir.path()).exit_code, 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
     const fs::path out = dir / "B";
     ::execl(SHEARBOX_BINARY, SHEARBOX_BINARY, "run", settling.c_str(), "--out", out.c_str(), "--quiet", "--set",
-            "output.checkpoint_every=700", "--threads", "1", static_cast<char*>(nullptr));
+            "output.checkpoint_every=700", "--set", "stages.0.duration=4.0", "--threads", "1", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   const auto start = std::chrono::steady_clock::now();
   while (!fs::exists(dir / "B/checkpoint.bin") && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ::kill(child, SIGTERM);
+  const bool checkpointed = fs::exists(dir / "B/checkpoint.bin");
+  ::kill(child, signal);
   int status = 0;
   ::waitpid(child, &status, 0);
+  ASSERT_TRUE(checkpointed) << "no checkpoint in 60 s";
   ASSERT_TRUE(WIFEXITED(status));
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run ended before the signal arrived";
-  EXPECT_EQ(WEXITSTATUS(status), 143);
+  ASSERT_EQ(WEXITSTATUS(status), exit_code);
   expect_resume_matches(dir.path());
 }
+
+TEST(Checkpoint, RealSigtermThenResume) { signal_then_resume(SIGTERM, 143); }
+TEST(Checkpoint, RealSigintThenResume) { signal_then_resume(SIGINT, 130); }
 
 TEST(Checkpoint, CorruptedOrTruncatedIsRefusedAndPreviousKept) {
   ScratchDir dir;

@@ -156,11 +156,39 @@ TEST_F(ReducedShearBox, ParaViewCollectionNamesEverySnapshotInstantInOrder) {
   }
 }
 
+// The critical failure is the largest drop of the upper sum within 0.2 mm of shear, from the peak
+// before it (DESIGN.md section 3): recomputed here by brute force over timeseries.csv.
 TEST_F(ReducedShearBox, SummaryFindsACriticalFailure) {
   const nlohmann::json s = summary(*dir_);
   ASSERT_TRUE(s["critical_failure"].is_object());
-  EXPECT_GT(s["critical_failure"]["drop_N_per_m"].get<double>(), 0.0);
-  EXPECT_LE(s["critical_failure"]["shear_displacement_mm"].get<double>(), 1.0);
+  const nlohmann::json& c = s["critical_failure"];
+  const double f = c["shear_displacement_mm"].get<double>(), trough = c["trough_shear_displacement_mm"].get<double>();
+  const double drop = c["drop_N_per_m"].get<double>();
+  const CsvTable t((*dir_ / "timeseries.csv").string());
+  std::vector<double> d, upper;
+  const auto all_d = t.numbers("shear_displacement_mm"), all_upper = t.numbers("contact_force_sum_upper_N_per_m");
+  for (std::size_t k = 0; k < t.rows; ++k)
+    if (t.text.at("stage")[k] == "shear") d.push_back(all_d[k]), upper.push_back(all_upper[k]);
+  auto row_at = [&](double x) {
+    return std::size_t(std::min_element(d.begin(), d.end(), [&](double a, double b) { return std::abs(a - x) < std::abs(b - x); }) - d.begin());
+  };
+  const std::size_t peak = row_at(f), low = row_at(trough);
+  EXPECT_NEAR(d[peak], f, 1e-9);
+  EXPECT_NEAR(d[low], trough, 1e-9);
+  EXPECT_GT(d[low], d[peak]);
+  EXPECT_LE(d[low] - d[peak], 0.2 + 1e-9);
+  EXPECT_DOUBLE_EQ(drop, upper[peak] - upper[low]);
+  EXPECT_DOUBLE_EQ(c["drop_fraction"].get<double>(), drop / upper[peak]);
+  EXPECT_GT(drop, 0.0);
+  // No larger drop within a window a hair shorter than 0.2 mm (the rows are 1e-4 mm apart, so
+  // the window's edge falls on a row, where rounding decides).
+  double largest = 0.0;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (std::size_t k = i + 1; k < d.size() && d[k] - d[i] <= 0.2 - 1e-6; ++k) largest = std::max(largest, upper[i] - upper[k]);
+  EXPECT_LE(largest, drop);
+  if (d[low] - d[peak] <= 0.2 - 1e-6) {
+    EXPECT_EQ(largest, drop);
+  }
   EXPECT_GT(s["particle_steps_per_second"].get<double>(), 0.0);
   // The rebuilds and the recording are timed within the run, apart: some time each, and less
   // than the whole run's together.
