@@ -96,7 +96,10 @@ TEST(FreeFall, TouchingClusterFallsAtG) {
     const auto steps = std::uint64_t(std::llround(0.05 / dt));
     world.run(steps);
     const double a = (vcm() - v0) / (double(steps) * dt);
-    EXPECT_NEAR(a, -9.81, 9.81e-3) << "dt " << dt;
+    // The contact forces cancel pair by pair (to round-off, as the momentum test above finds):
+    // only gravity moves the centre of mass. 1e-9 of g leaves room for the round-off of 500 to 5000
+    // steps' sums and none for a leak or a mis-scaled gravity.
+    EXPECT_NEAR(a, -9.81, 9.81e-9) << "dt " << dt;
   }
 }
 

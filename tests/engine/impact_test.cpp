@@ -13,6 +13,8 @@ constexpr double kStepsPerContact = 400.0;
 struct Measured {
   double restitution;
   double duration;
+  double kinetic_start = 0.0, kinetic_end = 0.0;  // J/m, before the contact and after it opened
+  EnergyLedger ledger{};                          // over the whole impact
 };
 
 // Two grains approach head-on at relative speed v0 (no gravity); returns their restitution and
@@ -29,6 +31,7 @@ Measured pair_impact(double r1, double r2, ContactLaw law, double dt, Scheme sch
   g.add({0.0, 0.0}, {0.5 * v0, 0.0, 0.0}, r1, kDensity, 0);
   g.add({r1 + r2 + 1e-6, 0.0}, {-0.5 * v0, 0.0, 0.0}, r2, kDensity, 0);
   World world(std::move(g), {}, paper_laws(law), scheme_settings(dt, scheme));
+  const double kinetic_start = world.kinetic_energy();
   double contact_time = 0.0;
   for (int s = 0; s < 200000; ++s) {
     world.step();
@@ -39,7 +42,13 @@ Measured pair_impact(double r1, double r2, ContactLaw law, double dt, Scheme sch
     if (!touching && contact_time > 0.0 && v[1].vx - v[0].vx > 0.0) break;
   }
   const auto& v = world.grains().vel;
-  return {(v[1].vx - v[0].vx) / v0, contact_time};
+  const double restitution = (v[1].vx - v[0].vx) / v0;
+  // The force ends before the overlap does (the no-tension clamp: the dashpot holds the spring's
+  // force while the grains part, and dissipates what the spring still holds): the ledger's part
+  // of the impact ends with the overlap.
+  for (int s = 0; s < 200000 && world.pairs().size() > 0 && world.pairs().active[0]; ++s) world.step();
+  world.step(true);  // a complete step: the ledger no longer lags the last one (World::step)
+  return {restitution, contact_time, kinetic_start, world.kinetic_energy(), world.ledger()};
 }
 
 Measured wall_impact(ContactLaw law, double dt, Scheme scheme = Scheme::implicit_dashpots) {
@@ -100,6 +109,35 @@ TEST(WallImpact, Table1GrainWallMatchesTheNoTensionSolution) {
   const Measured m = wall_impact(law, exact.duration / kStepsPerContact);
   EXPECT_NEAR(m.restitution, exact.restitution, 0.01 * exact.restitution);
   EXPECT_NEAR(m.duration, exact.duration, 0.01 * exact.duration);
+}
+
+// The ledger books what an impact loses: after a head-on impact of relative speed v0 the pair
+// has lost (1 - e^2) m_eff v0^2 / 2, e the no-tension restitution, all of it in the normal
+// dashpots (no tangential motion, no slip, no wall), and the budget closes on the kinetic energy
+// the grains lost (no spring is stretched once the contact has opened).
+TEST(PairImpact, LedgerBooksTheLossOfTheNoTensionSolution) {
+  const double m_eff = kMass / 2.0, v0 = 0.1;
+  for (Scheme scheme : {Scheme::implicit_dashpots, Scheme::explicit_euler})
+    for (double zeta : {0.1, 0.3, 0.707, 1.0}) {
+      ContactLaw law = grain_grain();
+      law.eta_n = zeta * critical_damping(law.kn, m_eff);
+      const Impact exact = no_tension_impact(law.kn, law.eta_n, m_eff);
+      const Measured m = pair_impact(kRadius, kRadius, law, exact.duration / kStepsPerContact, scheme);
+      const double start = 0.5 * m_eff * v0 * v0, lost = start * (1.0 - exact.restitution * exact.restitution);
+      SCOPED_TRACE(testing::Message() << "zeta " << zeta << (scheme == Scheme::explicit_euler ? " explicit" : " implicit"));
+      EXPECT_NEAR(m.kinetic_start, start, 1e-12 * start);
+      // At 400 steps a contact the first-order scheme's e is within 0.1 % (the tests above allow
+      // 1 %), which moves 1 - e^2 by 2 e^2 / (1 - e^2) of that: 0.07 % at most here; 0.5 %.
+      EXPECT_NEAR(m.ledger.dissipated_normal, lost, 0.005 * lost);
+      EXPECT_EQ(m.ledger.dissipated_tangential, 0.0);
+      EXPECT_EQ(m.ledger.dissipated_slip, 0.0);
+      EXPECT_EQ(m.ledger.lost_at_opening, 0.0);
+      EXPECT_EQ(m.ledger.wall_work, 0.0);
+      // The discrete budget: kinetic energy lost = dissipated, to the integrator's own error
+      // (below 1e-5 of the energy at 400 steps a contact; during the contact it reaches 1e-3,
+      // the spring's work at the step's start against the energy of its end).
+      EXPECT_NEAR(m.kinetic_start - m.kinetic_end, m.ledger.dissipated(), 1e-4 * start);
+    }
 }
 
 // The explicit scheme (dashpots at the step's starting velocities, all of a contact's force as one
