@@ -70,5 +70,17 @@ TEST(Incline, SlidesWhenTanThetaExceedsThreeMu) {
   EXPECT_NEAR(incline_acceleration(theta, mu), expected, 0.01 * expected);
 }
 
+// Either side of the threshold mu* = tan(theta) / 3 (a disk: I = m r^2 / 2), 10 % from it, where
+// the two accelerations differ by 5 %: a friction law or an inertia off by a factor (mu against
+// tan(theta), or I = m r^2) would put one case on the wrong side.
+TEST(Incline, RollsJustAboveAndSlidesJustBelowTheThreshold) {
+  const double theta = 30.0 * std::numbers::pi / 180.0, threshold = std::tan(theta) / 3.0, g0 = 9.81;
+  const double rolling = 2.0 / 3.0 * g0 * std::sin(theta);
+  const double sliding = g0 * (std::sin(theta) - 0.9 * threshold * std::cos(theta));
+  ASSERT_GT(sliding - rolling, 0.04 * rolling);
+  EXPECT_NEAR(incline_acceleration(theta, 1.1 * threshold), rolling, 0.01 * rolling);
+  EXPECT_NEAR(incline_acceleration(theta, 0.9 * threshold), sliding, 0.01 * sliding);
+}
+
 }  // namespace
 }  // namespace shearbox::test
