@@ -146,15 +146,18 @@ void summarise_ensemble(const std::filesystem::path& out, const std::vector<std:
   for (std::size_t r = 0; r < rows; ++r) {
     std::vector<CsvValue> row{std::stod(first.rows[r][0]), first.rows[r][1], std::stod(first.rows[r][2])};
     for (std::size_t c : numeric) {
-      double sum = 0.0, sum2 = 0.0;
-      for (const Table& t : tables) {
-        const double v = std::stod(t.rows[r][c]);
-        sum += v;
-        sum2 += v * v;
-      }
+      double sum = 0.0;
+      for (const Table& t : tables) sum += std::stod(t.rows[r][c]);
       const double mean = sum / n;
+      // Two passes: the sum of squares less n mean^2 cancels to noise where the seeds agree
+      // (a wall's position: 1e-8 of it instead of 0).
+      double squares = 0.0;
+      for (const Table& t : tables) {
+        const double deviation = std::stod(t.rows[r][c]) - mean;
+        squares += deviation * deviation;
+      }
       row.emplace_back(mean);
-      row.emplace_back(n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1.0))) : 0.0);
+      row.emplace_back(n > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0);
     }
     csv.row(row);
   }
