@@ -258,6 +258,69 @@ TEST(SnapshotWriter, ContactsVtpHasOneLinePerGrainContact) {
   for (std::size_t k = 0; k < lines; ++k) EXPECT_GE(parse_double(magnitude[k]), parse_double(fn[k]));
 }
 
+// The ParaView files hold the CSVs' numbers, digit for digit and in the same order: the grains'
+// centres, velocities, spins, radii, layers and ids; each grain-grain contact's forces, and a line
+// from the centre of its grain i to that of its grain j.
+TEST(SnapshotWriter, VtpFilesHoldTheCsvNumbers) {
+  ScratchDir dir;
+  const World world = small_world();
+  write_grains_csv(world, dir / "grains.csv");
+  write_grains_vtp(world, dir / "grains.vtp");
+  write_contacts_csv(world, dir / "contacts.csv");
+  write_contacts_vtp(world, dir / "contacts.vtp");
+  auto rows_of = [](const std::vector<std::string>& lines) {
+    std::vector<std::vector<std::string>> rows;
+    for (std::size_t k = 1; k < lines.size(); ++k)
+      if (!lines[k].empty()) rows.push_back(split(lines[k], ','));
+    return rows;
+  };
+  // grains.csv: id,x_m,y_m,vx_m_per_s,vy_m_per_s,spin_rad_per_s,radius_m,layer
+  const auto grains = rows_of(lines_of(dir / "grains.csv"));
+  const std::string g = read_text(dir / "grains.vtp");
+  const auto points = data_array(g, ""), velocity = data_array(g, "velocity_m_per_s"), spin = data_array(g, "spin_rad_per_s"),
+             radius = data_array(g, "radius_m"), layer = data_array(g, "layer"), id = data_array(g, "id");
+  ASSERT_EQ(grains.size(), world.grains().size());
+  std::map<std::string, std::pair<std::string, std::string>> centre;
+  for (std::size_t k = 0; k < grains.size(); ++k) {
+    const auto& r = grains[k];
+    EXPECT_EQ(id[k], r[0]);
+    EXPECT_EQ(points[3 * k], r[1]);
+    EXPECT_EQ(points[3 * k + 1], r[2]);
+    EXPECT_EQ(velocity[3 * k], r[3]);
+    EXPECT_EQ(velocity[3 * k + 1], r[4]);
+    EXPECT_EQ(velocity[3 * k + 2], "0");
+    EXPECT_EQ(spin[k], r[5]);
+    EXPECT_EQ(radius[k], r[6]);
+    EXPECT_EQ(layer[k], r[7]);
+    centre[r[0]] = {r[1], r[2]};
+  }
+  // contacts.csv: kind,i,j,x_m,y_m,nx,ny,fn_N_per_m,ft_N_per_m,fx_N_per_m,fy_N_per_m
+  std::vector<std::vector<std::string>> pairs;
+  for (auto& r : rows_of(lines_of(dir / "contacts.csv")))
+    if (r[0] == "grain") pairs.push_back(r);
+  const std::string c = read_text(dir / "contacts.vtp");
+  const auto ends = data_array(c, ""), fn = data_array(c, "fn_N_per_m"), ft = data_array(c, "ft_N_per_m"),
+             force = data_array(c, "force_N_per_m"), magnitude = data_array(c, "force_magnitude_N_per_m"),
+             connectivity = data_array(c, "connectivity");
+  ASSERT_GT(pairs.size(), 0u);
+  ASSERT_EQ(fn.size(), pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto& r = pairs[k];
+    EXPECT_EQ(fn[k], r[7]);
+    EXPECT_EQ(ft[k], r[8]);
+    EXPECT_EQ(force[3 * k], r[9]);
+    EXPECT_EQ(force[3 * k + 1], r[10]);
+    const double f = std::hypot(parse_double(r[9]), parse_double(r[10]));
+    EXPECT_NEAR(parse_double(magnitude[k]), f, 4e-16 * f) << "|F| of contact " << k;  // to an ulp or two
+    // The line's two points, by its connectivity: the centres of i and j.
+    const std::size_t a = std::stoul(connectivity[2 * k]), b = std::stoul(connectivity[2 * k + 1]);
+    EXPECT_EQ(ends[3 * a], centre.at(r[1]).first) << "contact " << k;
+    EXPECT_EQ(ends[3 * a + 1], centre.at(r[1]).second) << "contact " << k;
+    EXPECT_EQ(ends[3 * b], centre.at(r[2]).first) << "contact " << k;
+    EXPECT_EQ(ends[3 * b + 1], centre.at(r[2]).second) << "contact " << k;
+  }
+}
+
 TEST(SnapshotWriter, NonFiniteGrainStateIsRefused) {
   ScratchDir dir;
   World world = small_world();
