@@ -11,6 +11,13 @@ namespace {
 // x - x is 0 for a finite x and NaN otherwise; OR-ing the comparisons vectorises.
 inline bool bad(double x) { return (x - x) != 0.0; }
 
+// A grain's state is usable while its position is finite and its velocity and spin can be
+// squared: past 1e154 m/s a finite speed has an infinite kinetic energy, and the recorded energies
+// would be the first to say so, as an error of a CSV writer.
+inline bool bad_grain(const Position& p, const Velocity& v) {
+  return bad(p.x) | bad(p.y) | bad(v.vx * v.vx + v.vy * v.vy) | bad(v.w * v.w);
+}
+
 std::string id_list(const std::vector<std::uint32_t>& ids) {
   std::string s;
   const std::size_t shown = std::min<std::size_t>(ids.size(), 10);
@@ -24,8 +31,7 @@ std::string id_list(const std::vector<std::uint32_t>& ids) {
 bool state_is_finite(const World& world) {
   const Grains& g = world.grains();
   bool any = false;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    any |= bad(g.pos[i].x) | bad(g.pos[i].y) | bad(g.vel[i].vx) | bad(g.vel[i].vy) | bad(g.vel[i].w);
+  for (std::size_t i = 0; i < g.size(); ++i) any |= bad_grain(g.pos[i], g.vel[i]);
   for (const Wall& w : world.walls()) any |= bad(w.force.x) | bad(w.force.y) | bad(w.displacement.x) | bad(w.displacement.y);
   return !any;
 }
@@ -43,10 +49,11 @@ std::optional<GuardViolation> check_guards(const World& world, const GuardSettin
 
   // 1. Non-finite state.
   for (std::size_t i = 0; i < g.size(); ++i)
-    if (bad(g.pos[i].x) || bad(g.pos[i].y) || bad(g.vel[i].vx) || bad(g.vel[i].vy) || bad(g.vel[i].w))
-      v.grain_ids.push_back(g.id[i]);
+    if (bad_grain(g.pos[i], g.vel[i])) v.grain_ids.push_back(g.id[i]);
   if (!v.grain_ids.empty())
-    return found(fmt::format("{} grains have a non-finite position, velocity or spin", v.grain_ids.size()));
+    return found(fmt::format("{} grains have a non-finite position, velocity or spin (or one too large to square: "
+                             "its kinetic energy is not finite)",
+                             v.grain_ids.size()));
   for (std::size_t w = 0; w < world.walls().size(); ++w) {
     const Wall& wall = world.walls()[w];
     if (bad(wall.force.x) || bad(wall.force.y) || bad(wall.displacement.x) || bad(wall.displacement.y)) {

@@ -20,6 +20,11 @@ class RunGuard {
     if (settings_.check_every == 0) return;
     if (world.step_count() % settings_.check_every == 0 || !world.last_step_finite()) check(world);
   }
+  // Before a row is written: a state that is finite but too large to square (its kinetic energy is
+  // infinite) is stopped as a guard's violation, not left to a writer's refusal of an infinite value.
+  void before_record(const World& world) const {
+    if (settings_.check_every != 0 && !state_is_finite(world)) check(world);
+  }
   // The full check now; throws RunGuardError after writing the diagnostic snapshot.
   void check(const World& world) const;
   const GuardSettings& settings() const { return settings_; }

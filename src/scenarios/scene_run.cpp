@@ -84,6 +84,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
       row.insert(row.end(), {force_sum[w].x / n, force_sum[w].y / n, wall.displacement.x, wall.displacement.y});
       force_sum[w] = {};
     }
+    guard.before_record(world);
     walls_csv.row(row);
     energy_csv.row(budget.row(world));
     if (tracks) {

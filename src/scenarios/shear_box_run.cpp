@@ -281,7 +281,10 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       guard.after_step(world);
       probes.after_step(world);
       ++step;
-      if (boundary(k)) series.row(probes.row(world, stage.name, 0.0));
+      if (boundary(k)) {
+        guard.before_record(world);
+        series.row(probes.row(world, stage.name, 0.0));
+      }
       progress.update(stage.name, world.time(), step);
       if (boundary(k)) at_record(s, k, false);
       if (loading && k < n) lid.drive(world, true);  // for the next step
@@ -323,6 +326,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     ++step;
     if (boundary(k)) {
       const double d = shear_displacement();
+      guard.before_record(world);
       series.row(probes.row(world, "shear", d));
       failure.add(d, probes.last_upper_sum(), [&](SnapshotState& kept) { capture_box(world, spec, kept); });
       fast_rows.emplace_back(d, probes.last_fast_grains());

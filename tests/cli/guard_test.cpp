@@ -149,6 +149,22 @@ TEST(RunGuard, GrainsSinkingIntoEachOtherStopTheRun) {
   expect_clean_csv(dir / "out");
 }
 
+// A spring of 1e300 N/m, run as asked beyond its stability limit: within a hundred steps the
+// grains move so fast that their kinetic energy overflows while their state is still finite. The
+// run stops as at a non-finite value (exit 3, a diagnostic), with its rows up to then clean; it
+// once went on to the first row and stopped with a writer's refusal of an infinite energy.
+TEST(RunGuard, AKineticEnergyThatOverflowsStopsTheRun) {
+  ScratchDir dir;
+  const ProgramResult r = run_program(
+      {"run", std::string(SHEARBOX_SOURCE_DIR) + "/examples/settling-bed.toml", "--out", "out", "--quiet", "--set",
+       "interactions.0.kn=1e300", "--set", "integrator.stability_limit=warn", "--set", "guards.check_every=100000"},
+      dir.path());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("too large to square"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "diagnostic" / "violation.txt"));
+  expect_clean_csv(dir / "out");
+}
+
 TEST(RunGuard, SettingsComeFromTheGuardsTable) {
   ScratchDir dir;
   write_text(dir / "sinking.toml", sinking);
