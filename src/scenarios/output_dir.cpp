@@ -14,15 +14,23 @@ namespace {
 // What a run, a series or a report writes at the top of its folder. --force replaces a folder
 // that holds only these: one holding anything else (the configuration being run, notes, another
 // project) is not a results folder, and its files are not ours to delete.
-bool written_by_shearbox(const std::filesystem::path& entry) {
-  static constexpr std::array<std::string_view, 18> names = {
-      "config.toml",  "summary.json", "timeseries.csv", "walls.csv",    "energy.csv",       "grains.csv",
-      "contacts.csv", "grains.pvd",   "contacts.pvd",   "trajectories.csv", "snapshots",    "diagnostic",
-      "report",       "checkpoint.bin", "checkpoint.prev.bin", "ensemble.csv", "ensemble.json", "sweep.json"};
-  const std::string name = entry.filename().string();
-  if (std::find(names.begin(), names.end(), name) != names.end()) return true;
-  // A series' runs (seed_<n>/, sigma_<s>kPa/) and what an atomic write left when its run died.
-  return name.starts_with("seed_") || name.starts_with("sigma_") || name.find(".tmp.") != std::string::npos;
+constexpr std::array<std::string_view, 18> kOutputs = {
+    "config.toml",      "summary.json", "timeseries.csv", "walls.csv",      "energy.csv",          "grains.csv",
+    "contacts.csv",     "grains.pvd",   "contacts.pvd",   "trajectories.csv", "snapshots",         "diagnostic",
+    "report",           "checkpoint.bin", "checkpoint.prev.bin", "ensemble.csv", "ensemble.json",  "sweep.json"};
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+bool written_by_shearbox(const std::string& name) {
+  if (std::find(kOutputs.begin(), kOutputs.end(), name) != kOutputs.end()) return true;
+  // A series' runs: seed_<n>/ and sigma_<stress>kPa/.
+  if (name.starts_with("seed_")) return all_digits(std::string_view(name).substr(5));
+  if (name.starts_with("sigma_") && name.ends_with("kPa")) return name.size() > 9;
+  // What an atomic write left when its run died: <output>.tmp.<pid>.<count>.
+  const std::size_t tmp = name.find(".tmp.");
+  return tmp != std::string::npos && std::find(kOutputs.begin(), kOutputs.end(), name.substr(0, tmp)) != kOutputs.end();
 }
 
 }  // namespace
@@ -38,7 +46,7 @@ void prepare_output_dir(const std::filesystem::path& dir, bool force) {
                                      "replace its contents",
                                      dir.string()));
       for (const auto& entry : fs::directory_iterator(dir))
-        if (!written_by_shearbox(entry.path()))
+        if (!written_by_shearbox(entry.path().filename().string()))
           throw UsageError(fmt::format("output folder '{}' holds '{}', which is not a shearbox output: --force replaces "
                                        "only a results folder's contents; choose another folder with --out",
                                        dir.string(), entry.path().filename().string()));
