@@ -71,7 +71,7 @@ def _draw_plane(ax, sw, fits, against):
 
 def tau_sigma(sw, fits):
     """Peak and residual shear stress against the normal stress carried across the shear plane
-    (the fit) and, beside it, against the lid's nominal stress (the spurious cohesion)."""
+    (the fit) and, beside it, against the lid's nominal stress (a distorted line)."""
     fig, axes = style.new_figure(13, 5.5, 1, 2)
     _draw_plane(axes[0, 0], sw, fits, "plane")
     axes[0, 0].set_xlabel("normal stress carried across the shear plane, sigma (kPa)")
@@ -81,7 +81,7 @@ def tau_sigma(sw, fits):
     axes[0, 1].set_xlabel("nominal normal stress of the lid (kPa)")
     axes[0, 1].set_ylabel("shear stress tau (kPa)")
     axes[0, 1].set_title("the same runs against the lid's nominal stress:\nthe bed's weight "
-                         "shows up as a cohesion")
+                         "and the walls' friction distort the line")
     return fig
 
 

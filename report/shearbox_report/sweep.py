@@ -4,9 +4,10 @@ displacements at which they occur), the mean per stress level over the seeds, an
 tau = c + sigma tan(phi) fitted by least squares, with 95 % confidence intervals.
 
 The fit's sigma is the normal stress carried across the shear plane by the contacts that cross it
-(`normal_stress_plane_Pa`): the lid's stress plus the upper bed's weight less the friction of the
-upper box's walls. Fitting against the lid's nominal stress instead leaves the weight term in the
-intercept, a cohesion that dry disks do not have; that fit is made too, to show it.
+(`normal_stress_plane_Pa`): the lid's stress plus the upper bed's weight plus what the upper box's
+walls add by friction as the bed dilates against them. Fitted against the lid's nominal stress
+instead, that excess, which grows with the stress, distorts the line: it goes into the slope as
+well as the intercept. That fit is made too, to show it.
 """
 
 import json
@@ -422,12 +423,14 @@ class Sweep:
             "peak": fits.get(("plane", "peak")), "residual": fits.get(("plane", "residual")),
             "against_nominal": {"peak": fits.get(("nominal", "peak")),
                                 "residual": fits.get(("nominal", "residual")),
-                                "note": "the same fit against the lid's nominal stress: the "
-                                        "upper bed's weight less the walls' friction ends up "
-                                        "in c, a cohesion that is not there; weight_term_Pa is "
-                                        "the mean of sigma plane - sigma nominal over the runs, "
-                                        "expected_c_*_Pa = c + tan(phi) weight_term_Pa of the "
-                                        "plane fit"},
+                                "note": "the same fit against the lid's nominal stress: what "
+                                        "the plane carries beyond it (the upper bed's weight "
+                                        "and the upper walls' friction, which grows with the "
+                                        "stress) distorts both c and tan(phi); weight_term_Pa "
+                                        "is the mean of sigma plane - sigma nominal over the "
+                                        "runs, expected_c_*_Pa = c + tan(phi) weight_term_Pa "
+                                        "of the plane fit, what c would be were that excess "
+                                        "the same at every stress"},
             "levels": self.level_means(),
             "runs": self.rows,
             "missing_runs": self.missing,

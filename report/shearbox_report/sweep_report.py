@@ -17,7 +17,7 @@ FIGURES = [
      "Peak (filled) and residual (open) shear stress of every run against the normal stress "
      "carried across the shear plane (left) with the least-squares lines and their 95 % "
      "confidence bands, the self-weight case as a star; right, the same runs against the lid's "
-     "nominal stress, whose intercept is the bed's weight term, not a cohesion.",
+     "nominal stress, which the bed's weight and the upper walls' friction distort.",
      lambda sw, fits: figures_sweep.tau_sigma(sw, fits)),
     ("dilatancy", "Shear stress and dilatancy",
      "Shear stress across the plane (top) and the lid's vertical displacement since the start "
@@ -73,7 +73,13 @@ def fit_section(doc):
         "the normal stress carried across the shear plane by the contacts that cross it (mean "
         "over the residual window), tau the %s. 95 %% confidence intervals from Student's t "
         "with n - 2 degrees of freedom. Dry, cohesionless disks should give a c whose interval "
-        "contains 0.</p>" % esc(", ".join(doc["stress_measure"])))
+        "contains 0. The intervals measure these runs' scatter about their line, not the spread "
+        "between realisations: with one seed a stress a second seed can fall well outside them "
+        "(a full-size series of session 27: phi at the peak 29.6 deg [28.4, 30.8] with seed 1, "
+        "24.1 deg with seed 2); give --seeds 2 or more for an interval that includes it. The "
+        "peak is the largest mean over a 0.1 mm bin: in a bed that slips in bursts it is the "
+        "largest of its stress's fluctuations (1.3 to 1.4 times the plateau's mean there), not "
+        "a peak followed by softening.</p>" % esc(", ".join(doc["stress_measure"])))
     rows = fit_rows(doc["peak"], "peak") + fit_rows(doc["residual"], "residual")
     if doc["sigma_key"]["peak"] == "normal_stress_plane_Pa":
         rows += fit_rows(doc.get("peak_sigma_at_peak"),
@@ -87,11 +93,13 @@ def fit_section(doc):
     nominal = doc["against_nominal"]
     weight = nominal.get("weight_term_Pa")
     parts.append("<h3>The same fit against the lid's nominal stress</h3><p>The plane carries "
-                 "on average %s Pa more than the lid gives (the upper bed's weight less the "
-                 "walls' friction); fitted against the nominal stress this term ends up in the "
-                 "intercept, tan(phi) x %s Pa + c = %s Pa (peak), a cohesion that is not there."
-                 "</p>" % (esc(number(weight)), esc(number(weight)),
-                           esc(number(nominal.get("expected_c_peak_Pa")))))
+                 "on average %s Pa more than the lid gives: the upper bed's weight, and the "
+                 "friction of the upper box's walls, which push the dilating bed down and more "
+                 "so at higher stress. Fitted against the nominal stress that excess distorts "
+                 "the line: were it the same at every stress it would all go into the intercept, "
+                 "tan(phi) x %s Pa + c = %s Pa (peak); growing with the stress, it raises the "
+                 "slope as well.</p>" % (esc(number(weight)), esc(number(weight)),
+                                         esc(number(nominal.get("expected_c_peak_Pa")))))
     parts.append(table(fit_rows(nominal["peak"], "peak, against nominal")
                        + fit_rows(nominal["residual"], "residual, against nominal"), FIT_HEADER))
     return "\n".join(parts)
