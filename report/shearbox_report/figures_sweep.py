@@ -26,7 +26,10 @@ def _fit_text(fit, name):
         lo, hi = fit["tan_phi_ci95"]
         clo, chi = fit["c_ci95_Pa"]
         text += " [%.3f, %.3f], c in [%.3g, %.3g] Pa" % (lo, hi, clo, chi)
-    return text + ", phi = %.1f deg, R2 = %.3f" % (fit["phi_deg"], fit["r2"])
+    text += ", phi = %.1f deg" % fit["phi_deg"]
+    if fit.get("phi_ci95_deg") is not None:
+        text += " [%.1f, %.1f]" % tuple(fit["phi_ci95_deg"])
+    return text + ", R2 = %.4f" % fit["r2"]
 
 
 def _draw_plane(ax, sw, fits, against):
@@ -108,7 +111,8 @@ def dilatancy(sw):
                   SELF_WEIGHT_COLOUR, "--", "self-weight case (no lid)")
     axes[0, 0].set_ylabel("shear stress across the plane (kPa)")
     axes[0, 0].set_title("Shear stress and dilatancy per normal stress level")
-    axes[0, 0].legend(loc="lower right")
+    # One legend, the lower panel's (the same levels and colours): in the upper one it hid curves
+    # wherever it went.
     axes[1, 0].axhline(0, color="#888888", lw=0.6)
     axes[1, 0].set_ylabel("lid displacement, up positive (mm)")
     axes[1, 0].set_xlabel(style.DISPLACEMENT_LABEL)
@@ -148,8 +152,9 @@ def stress_three_ways(sw):
         ax.set_title(title)
         if k % cols == 0:
             ax.set_ylabel("shear stress (kPa)")
-        if k // cols == rows - 1:
+        if k + cols >= len(panels):  # nothing below it: its own x axis, labelled
             ax.set_xlabel(style.DISPLACEMENT_LABEL)
+            ax.tick_params(labelbottom=True)
     for k in range(len(panels), rows * cols):
         axes[k // cols, k % cols].set_visible(False)
     # Below the whole figure: constrained layout leaves a figure legend alone, the saving's
@@ -157,7 +162,7 @@ def stress_three_ways(sw):
     fig.legend(handles=handles, labels=[h.get_label() for h in handles], loc="upper center",
                bbox_to_anchor=(0.5, 0.0), ncol=2)
     fig.suptitle("Shear stress three ways, with the Love-Weber stress of the bed "
-                 "(mean over the seeds, band +/- one s.d.)")
+                 "(mean over the seeds; with two seeds or more, a band of +/- one s.d.)")
     return fig
 
 
