@@ -43,6 +43,7 @@ R_RAW = 0.7                    # claim 6
 R_DETRENDED = 0.3              # claim 6
 CROSSING_WINDOW_MM = 0.5       # claim 7
 END_DROP_SHARE = 0.5           # claim 4's note: the run ends in a drop of this share of f's or more
+RINGING_MM, RINGING_RATIO = 0.4, 2.0  # claim 4's note: the first 0.4 mm's kinetic energy over the rest's
 # Claim 7's rates are counts over spans that sum the rows' displacements, so two windows of 0.5 mm
 # each come out a few 1e-12 mm apart: equal counts must not make one rate "exceed" the other.
 RATE_TOLERANCE = 1e-9          # relative
@@ -272,6 +273,15 @@ def claim4(run):
     if len(d) and abs(d[top] - measured["peak_mm"]) > DROP_WINDOW_MM:
         notes.append("the upper sum is largest at %.3f mm (%.4g N/m), not at f (%.4g N/m): the paper "
                      "has its maximum at the failure" % (d[top], upper[top], measured["peak_N_per_m"]))
+    # A bed still ringing from its consolidation (the paper's 1 s does not bring it to rest)
+    # tilts the first slopes: reported, not tested.
+    if run.has("kinetic_energy_J_per_m"):
+        ringing = start_ringing(d, run.shear("kinetic_energy_J_per_m"))
+        measured["kinetic_start_ratio"] = ringing
+        if ringing > RINGING_RATIO:
+            notes.append("the bed still rings from its consolidation as the shear starts: its kinetic "
+                         "energy over the first %.1f mm is %.1f times its median over the rest of "
+                         "the shear" % (RINGING_MM, ringing))
     end = ending_drop(d, upper)
     measured.update(end)
     if end["drop_at_end_N_per_m"] >= END_DROP_SHARE * measured["drop_N_per_m"] > 0:
@@ -281,6 +291,16 @@ def claim4(run):
                         end["drop_at_end_from_mm"],
                         100 * end["drop_at_end_N_per_m"] / measured["drop_N_per_m"]))
     return result(4, measured, threshold, holds, "; ".join(notes))
+
+
+def start_ringing(d, kinetic):
+    """Mean kinetic energy over the first RINGING_MM of shear over its median after that (nan
+    without rows on both sides)."""
+    d, kinetic = np.asarray(d, dtype=float), np.asarray(kinetic, dtype=float)
+    early, late = kinetic[d <= RINGING_MM + EDGE_MM], kinetic[d > RINGING_MM + EDGE_MM]
+    if not len(early) or not len(late) or not np.median(late) > 0:
+        return float("nan")
+    return float(np.mean(early) / np.median(late))
 
 
 def ending_drop(d, upper):

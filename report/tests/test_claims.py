@@ -31,6 +31,9 @@ class SeriesOnly:
     def shear(self, column):
         return self.columns[column]
 
+    def has(self, column):
+        return column in self.columns
+
     def failure_mm(self):
         return self.f_mm
 
@@ -111,6 +114,16 @@ class SevenClaims(unittest.TestCase):
         self.assertIn("ends while the upper sum falls", note)  # 57 N/m against 60 at f
         upper[d > 3.9] = upper[390]  # a level end: no note
         self.assertNotIn("ends while", claims.claim4(SeriesOnly(d, upper, f_mm=2.0))["note"])
+
+    def test_claim4_notes_a_bed_still_ringing_as_the_shear_starts(self):
+        d = np.linspace(0.0, 4.0, 401)
+        run = SeriesOnly(d, 400.0 + 30.0 * np.minimum(d, 2.0), f_mm=2.0)
+        run.columns["kinetic_energy_J_per_m"] = np.where(d <= 0.4, 5e-6, 2e-6)
+        verdict = claims.claim4(run)
+        self.assertAlmostEqual(verdict["measured"]["kinetic_start_ratio"], 2.5)
+        self.assertIn("still rings", verdict["note"])
+        run.columns["kinetic_energy_J_per_m"] = np.full(len(d), 2e-6)
+        self.assertNotIn("still rings", claims.claim4(run)["note"])
 
     def test_claim4_notes_a_largest_sum_away_from_f(self):
         d = np.linspace(0.0, 4.0, 401)
