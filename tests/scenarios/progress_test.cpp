@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <regex>
+#include <cctype>
 #include <string>
 #include <thread>
 
@@ -12,10 +12,13 @@
 namespace shearbox {
 namespace {
 
+// The number before " steps/s" (std::regex would do, but GCC 12's sanitizer build warns inside it).
 double printed_rate(const std::string& line) {
-  std::smatch m;
-  if (!std::regex_search(line, m, std::regex(R"(([0-9.]+) steps/s)"))) return -1.0;
-  return std::stod(m[1]);
+  const std::size_t end = line.find(" steps/s");
+  if (end == std::string::npos) return -1.0;
+  std::size_t begin = end;
+  while (begin > 0 && (std::isdigit(static_cast<unsigned char>(line[begin - 1])) || line[begin - 1] == '.')) --begin;
+  return begin < end ? std::stod(line.substr(begin, end - begin)) : -1.0;
 }
 
 TEST(Progress, RateLeavesOutTheStepsDoneBeforeTheResume) {
