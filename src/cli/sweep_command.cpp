@@ -27,6 +27,14 @@ int command_sweep(const CommandOptions& o, int argc, char** argv) {
   plan.overrides = o.overrides;
   plan.normal_stress_kpa = parse_stresses(o.normal_stress);
   plan.seeds = o.seeds.empty() ? std::vector<std::uint64_t>{1} : parse_seeds(o.seeds);
+  // Checked now: sweep.json records it and the report draws it, but a folder that holds no run
+  // would only be left out of the figures without a word, after the whole series.
+  if (!o.self_weight.empty() && !std::filesystem::exists(o.self_weight / "summary.json") &&
+      !std::filesystem::exists(o.self_weight / "ensemble.json"))
+    throw UsageError(fmt::format("--self-weight '{}': no finished run there (no summary.json, nor a --seeds "
+                                 "run's ensemble.json); give the results folder of a run without lid, e.g. "
+                                 "results/paper",
+                                 o.self_weight.string()));
   plan.self_weight = o.self_weight;
   RunOptions run;
   run.out = o.out.empty() ? std::filesystem::path("results") / (o.config.stem().string() + "-sweep") : o.out;

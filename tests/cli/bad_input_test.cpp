@@ -350,6 +350,11 @@ TEST(BadInput, ASeriesThatNamesARunTwiceIsRefused) {
   EXPECT_EQ(stresses.exit_code, 2) << stresses.output;
   EXPECT_NE(stresses.output.find("1 and 1.0000001 kPa would both run into sigma_1kPa/"), std::string::npos)
       << stresses.output;
+  const ProgramResult self_weight = run_program(
+      {"sweep", config + "normal-load.toml", "--normal-stress", "1", "--self-weight", "nosuch", "--out", "s"}, dir.path());
+  EXPECT_EQ(self_weight.exit_code, 2) << self_weight.output;
+  EXPECT_NE(self_weight.output.find("--self-weight 'nosuch': no finished run there"), std::string::npos)
+      << self_weight.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "e"));
   EXPECT_FALSE(std::filesystem::exists(dir / "s"));
 }
