@@ -31,9 +31,14 @@ ShearBoxSpec read_shear_box(ConfigTable& t) {
   if (auto lid = t.table("lid")) {
     const std::string mode = lid->text("mode", "none", {"none", "stress", "height"});
     s.lid.mode = mode == "stress" ? LidSpec::Mode::stress : mode == "height" ? LidSpec::Mode::height : LidSpec::Mode::none;
-    // A lid that loads needs its stress, above 0; without one the stress is unused.
+    // A lid that loads needs its stress, above 0. Without one a stress would be unused: a stress
+    // given with no mode is a lid forgotten, not a value to ignore.
     s.lid.normal_stress = s.lid.mode == LidSpec::Mode::none ? lid->number("normal_stress", 0.0, Range::non_negative())
                                                             : lid->required_number("normal_stress", Range::positive());
+    if (s.lid.mode == LidSpec::Mode::none && s.lid.normal_stress > 0.0)
+      lid->error("normal_stress", fmt::format("is {:g} Pa, but no lid loads the bed (shear_box.lid.mode is \"none\"): "
+                                              "set mode = \"stress\" or \"height\", or leave the stress out",
+                                              s.lid.normal_stress));
     s.lid.loading_time = lid->number("loading_time", s.lid.loading_time, Range::positive());
     s.lid.stiffness_number = lid->number("stiffness_number", s.lid.stiffness_number, Range::positive());
     s.lid.scale_stiffness = lid->boolean("scale_stiffness", s.lid.scale_stiffness);

@@ -183,6 +183,9 @@ const std::vector<BadInput> rows = {
      {"'shear_box.grain_count': is 0, must be greater than 0 and at most 1e+08"}},
     {"lid_stress_negative", {}, "configs/normal-load.toml", {"shear_box.lid.normal_stress=-1000"},
      {"'shear_box.lid.normal_stress': is -1000, must be greater than 0 (given by --set"}},
+    {"lid_stress_without_a_lid", {}, paper, {"shear_box.lid.normal_stress=1000"},
+     {"'shear_box.lid.normal_stress': is 1000 Pa, but no lid loads the bed (shear_box.lid.mode is \"none\")",
+      "(given by --set shear_box.lid.normal_stress=1000)"}},
     {"unknown_table_by_set", {}, settling, {"nosuch.key=1"},
      {"'nosuch': is not a known key here (given by --set nosuch.key=1)"}},
     // The name is the default results folder: a path there would write (and with --force empty) another.
