@@ -29,11 +29,10 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   std::vector<std::uint64_t> seeds;
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
-    char* end = nullptr;
     errno = 0;
     // strtoull takes "-1" as 2^64 - 1: only digits are a seed.
     const bool digits = !item.empty() && item.find_first_not_of("0123456789") == std::string::npos;
-    const unsigned long long v = digits ? std::strtoull(item.c_str(), &end, 10) : 0;
+    const unsigned long long v = digits ? std::strtoull(item.c_str(), nullptr, 10) : 0;
     if (!digits || errno == ERANGE)
       throw UsageError(fmt::format("--seeds '{}': '{}' is not a count (4) or a seed (3,7,11): whole numbers from 0 "
                                    "to 18446744073709551615", text, item));

@@ -313,6 +313,12 @@ TEST(BadInput, NonEmptyOutputFolderIsRefusedWithoutForce) {
   EXPECT_NE(read_text(dir / "out" / "summary.json"), "an old run's");
 }
 
+// The program refused (exit code 2) and said `message`.
+void expect_refused(const ProgramResult& r, const std::string& message) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << "missing: " << message << "\nin:\n" << r.output;
+}
+
 // --force replaces what shearbox wrote, nothing else: not the configuration being run, not a
 // user's files, and the refusal names the file and deletes nothing.
 TEST(BadInput, ForceKeepsAFolderThatIsNotAResultsFolder) {
@@ -320,10 +326,8 @@ TEST(BadInput, ForceKeepsAFolderThatIsNotAResultsFolder) {
   std::filesystem::create_directories(dir / "project");
   write_text(dir / "project" / "scene.toml", base_scene);
   write_text(dir / "project" / "notes.txt", "precious");
-  const ProgramResult r =
-      run_program({"run", "project/scene.toml", "--out", "project", "--quiet", "--force"}, dir.path());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("is not a shearbox output"), std::string::npos) << r.output;
+  expect_refused(run_program({"run", "project/scene.toml", "--out", "project", "--quiet", "--force"}, dir.path()),
+                 "is not a shearbox output");
   EXPECT_EQ(read_text(dir / "project" / "notes.txt"), "precious");
   EXPECT_EQ(read_text(dir / "project" / "scene.toml"), base_scene);
 }
@@ -332,9 +336,8 @@ TEST(BadInput, OutputFolderThatCannotBeMadeIsNamed) {
   ScratchDir dir;
   write_text(dir / "scene.toml", base_scene);
   write_text(dir / "afile", "");
-  const ProgramResult r = run_program({"run", "scene.toml", "--out", "afile/sub", "--quiet"}, dir.path());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("output folder 'afile/sub' cannot be created"), std::string::npos) << r.output;
+  expect_refused(run_program({"run", "scene.toml", "--out", "afile/sub", "--quiet"}, dir.path()),
+                 "output folder 'afile/sub' cannot be created");
 }
 
 // A series runs each seed or stress into a folder of its own: given twice, two runs would write
@@ -342,22 +345,17 @@ TEST(BadInput, OutputFolderThatCannotBeMadeIsNamed) {
 TEST(BadInput, ASeriesThatNamesARunTwiceIsRefused) {
   ScratchDir dir;
   const std::string config = std::string(SHEARBOX_SOURCE_DIR) + "/configs/";
-  const ProgramResult seeds = run_program({"run", config + "paper.toml", "--seeds", "3,1,3", "--out", "e"}, dir.path());
-  EXPECT_EQ(seeds.exit_code, 2) << seeds.output;
-  EXPECT_NE(seeds.output.find("--seeds '3,1,3': seed 3 is given twice"), std::string::npos) << seeds.output;
-  const ProgramResult negative = run_program({"run", config + "paper.toml", "--seeds", "-1", "--out", "e"}, dir.path());
-  EXPECT_EQ(negative.exit_code, 2) << negative.output;
-  EXPECT_NE(negative.output.find("'-1' is not a count"), std::string::npos) << negative.output;
-  const ProgramResult stresses =
-      run_program({"sweep", config + "normal-load.toml", "--normal-stress", "1,2,1.0000001", "--out", "s"}, dir.path());
-  EXPECT_EQ(stresses.exit_code, 2) << stresses.output;
-  EXPECT_NE(stresses.output.find("1 and 1.0000001 kPa would both run into sigma_1kPa/"), std::string::npos)
-      << stresses.output;
-  const ProgramResult self_weight = run_program(
-      {"sweep", config + "normal-load.toml", "--normal-stress", "1", "--self-weight", "nosuch", "--out", "s"}, dir.path());
-  EXPECT_EQ(self_weight.exit_code, 2) << self_weight.output;
-  EXPECT_NE(self_weight.output.find("--self-weight 'nosuch': no finished run there"), std::string::npos)
-      << self_weight.output;
+  expect_refused(run_program({"run", config + "paper.toml", "--seeds", "3,1,3", "--out", "e"}, dir.path()),
+                 "--seeds '3,1,3': seed 3 is given twice");
+  expect_refused(run_program({"run", config + "paper.toml", "--seeds", "-1", "--out", "e"}, dir.path()),
+                 "'-1' is not a count");
+  expect_refused(
+      run_program({"sweep", config + "normal-load.toml", "--normal-stress", "1,2,1.0000001", "--out", "s"}, dir.path()),
+      "1 and 1.0000001 kPa would both run into sigma_1kPa/");
+  expect_refused(run_program({"sweep", config + "normal-load.toml", "--normal-stress", "1", "--self-weight", "nosuch",
+                              "--out", "s"},
+                             dir.path()),
+                 "--self-weight 'nosuch': no finished run there");
   EXPECT_FALSE(std::filesystem::exists(dir / "e"));
   EXPECT_FALSE(std::filesystem::exists(dir / "s"));
 }
@@ -365,13 +363,11 @@ TEST(BadInput, ASeriesThatNamesARunTwiceIsRefused) {
 TEST(BadInput, AFolderOrAGeneralSceneWhereAConfigurationIsNeededIsNamed) {
   ScratchDir dir;
   std::filesystem::create_directories(dir / "configs");
-  const ProgramResult folder = run_program({"check", "configs"}, dir.path());
-  EXPECT_EQ(folder.exit_code, 2) << folder.output;
-  EXPECT_NE(folder.output.find("configs: is a folder, not a configuration file"), std::string::npos) << folder.output;
-  const ProgramResult sweep = run_program(
-      {"sweep", std::string(SHEARBOX_SOURCE_DIR) + "/" + settling, "--normal-stress", "1", "--out", "s"}, dir.path());
-  EXPECT_EQ(sweep.exit_code, 2) << sweep.output;
-  EXPECT_NE(sweep.output.find("is not a shear-box configuration"), std::string::npos) << sweep.output;
+  expect_refused(run_program({"check", "configs"}, dir.path()), "configs: is a folder, not a configuration file");
+  expect_refused(run_program({"sweep", std::string(SHEARBOX_SOURCE_DIR) + "/" + settling, "--normal-stress", "1",
+                              "--out", "s"},
+                             dir.path()),
+                 "is not a shear-box configuration");
   EXPECT_FALSE(std::filesystem::exists(dir / "s"));
 }
 
@@ -380,8 +376,7 @@ TEST(BadInput, ReportOfAFolderWithoutARunSaysSoInOneLine) {
   ScratchDir dir;
   std::filesystem::create_directories(dir / "it's empty");
   const ProgramResult r = run_program({"report", "it's empty"}, dir.path());
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("shearbox report: it's empty: "), std::string::npos) << r.output;
+  expect_refused(r, "shearbox report: it's empty: ");
   EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "it's empty" / "report"));
 }
