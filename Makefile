@@ -30,6 +30,8 @@ test-sanitize: setup
 	@cmake --build --preset sanitize -j $(JOBS)
 	@ctest --preset sanitize -j $(JOBS) -L 'sanitize|fuzz'
 
+# LAMMPS, for bench/lammps_compare.sh, installed with the rest by the set-up.
+bench: export SHEARBOX_WITH_LAMMPS = 1
 bench: build
 	@bash bench/run-all.sh $(BUILD)
 

@@ -35,12 +35,8 @@ for name in lmp lmp_serial lmp_stable; do
   if command -v "$name" > /dev/null 2>&1; then lmp="$(command -v "$name")"; break; fi
 done
 if [[ -z "$lmp" ]]; then
-  echo "LAMMPS is missing: installing the Debian package lammps" >&2
-  if [[ $(id -u) -eq 0 ]]; then
-    DEBIAN_FRONTEND=noninteractive apt-get install -y lammps > /dev/null
-  else
-    sudo DEBIAN_FRONTEND=noninteractive apt-get install -y lammps > /dev/null
-  fi
+  echo "LAMMPS is missing: installing the Debian package lammps (scripts/setup.sh)" >&2
+  SHEARBOX_WITH_LAMMPS=1 bash "$here/../scripts/setup.sh"
   for name in lmp lmp_serial lmp_stable; do
     if command -v "$name" > /dev/null 2>&1; then lmp="$(command -v "$name")"; break; fi
   done

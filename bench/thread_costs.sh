@@ -61,12 +61,8 @@ esac
 [[ -x "$shearbox" ]] || { echo "no shearbox binary at $shearbox: build it first (make build)" >&2; exit 1; }
 
 if ! perf --version > /dev/null 2>&1; then
-  echo "perf is missing: installing the Debian package linux-perf" >&2
-  if [[ $(id -u) -eq 0 ]]; then
-    DEBIAN_FRONTEND=noninteractive apt-get install -y linux-perf > /dev/null
-  else
-    sudo DEBIAN_FRONTEND=noninteractive apt-get install -y linux-perf > /dev/null
-  fi
+  echo "perf is missing: installing the Debian package linux-perf (scripts/setup.sh)" >&2
+  SHEARBOX_WITH_PERF=1 bash "$here/../scripts/setup.sh"
   perf --version > /dev/null 2>&1 || { echo "no working perf after installing linux-perf" >&2; exit 1; }
 fi
 

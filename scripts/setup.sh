@@ -10,11 +10,15 @@ packages=(
   nlohmann-json3-dev                              # summary.json, claims.json
   libgtest-dev libgmock-dev libbenchmark-dev      # tests and benchmarks
   libomp-dev                                      # OpenMP runtime headers (g++ ships libgomp)
-  python3-numpy python3-matplotlib python3-scipy  # figures and report, through /usr/bin/python3
+  python3 python3-numpy python3-matplotlib python3-scipy  # figures and report, through /usr/bin/python3
+  bc                                              # arithmetic of bench/scaling.sh and bench/lammps_compare.sh
   clang libclang-rt-14-dev                        # the libFuzzer target (fuzz/, make test-sanitize)
   openmpi-bin libopenmpi-dev                      # shearbox sweep over MPI ranks
 )
+# The benchmarks' own tools, only when asked (make bench sets the first; bench/lammps_compare.sh and
+# bench/thread_costs.sh set theirs when run alone and the tool is missing).
 [ "${SHEARBOX_WITH_LAMMPS:-0}" = 1 ] && packages+=(lammps)
+[ "${SHEARBOX_WITH_PERF:-0}" = 1 ] && packages+=(linux-perf)
 
 missing=()
 for p in "${packages[@]}"; do
