@@ -30,8 +30,10 @@ std::filesystem::path default_config() {
 }
 
 int command_check(const CommandOptions& o) {
-  const Scene scene = is_shear_box_config(o.config) ? load_shear_box(o.config, o.overrides).scene
-                                                    : load_scene(o.config, o.overrides);
+  const bool shear_box = is_shear_box_config(o.config);
+  const ShearBoxScene box = shear_box ? load_shear_box(o.config, o.overrides) : ShearBoxScene{};
+  const Scene scene = shear_box ? box.scene : load_scene(o.config, o.overrides);
+  print_warnings(box);
   const StabilityReport rep = check_time_step(scene);
   std::printf("%s: valid: %zu grains, %zu walls, %zu stages, dt = %g s\n  %s\n", o.config.string().c_str(),
               scene.grains.size(), scene.walls.size(), scene.stages.size(), scene.settings.dt, rep.explanation.c_str());
@@ -45,6 +47,7 @@ int command_run(const CommandOptions& o) {
   if (!o.seeds.empty()) {
     if (!shear_box) throw UsageError("--seeds runs realisations of a shear-box configuration ([shear_box] table)");
     const ShearBoxScene box = load_shear_box(config, o.overrides);
+    print_warnings(box);
     RunOptions run;
     run.out = o.out.empty() ? std::filesystem::path("results") / box.scene.name : o.out;
     run.force = o.force;
@@ -61,6 +64,7 @@ int command_run(const CommandOptions& o) {
   request_stop_at_step(o.stop_after_steps);
   const ShearBoxScene box = shear_box ? load_shear_box(config, o.overrides) : ShearBoxScene{};
   const Scene scene = shear_box ? box.scene : load_scene(config, o.overrides);
+  print_warnings(box);
   set_threads(o.threads > 0 ? o.threads : scene.threads);  // the command line wins over [simulation] threads
   RunOptions run;
   run.out = o.out.empty() ? std::filesystem::path("results") / scene.name : o.out;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "scene/config_file.hpp"
 #include "scene/generators.hpp"
@@ -177,7 +179,21 @@ ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vecto
   root.finish();
   if (d.empty()) check_scene(scene, d);
   if (!d.empty()) throw ConfigError(d);
+  // A reduced run (a shorter shear by --set) keeps the full run's snapshot list: its snapshots
+  // beyond the shear are left out, and said so rather than refused.
+  std::vector<std::string> beyond;
+  for (double at : out.spec.snapshot_at)
+    if (!out.spec.shear_reaches(at)) beyond.push_back(fmt::format("{:g}", at));
+  if (!beyond.empty())
+    out.warnings.push_back(fmt::format("{}: warning: shear_box.record.snapshots_at: {} m {} beyond shear_box.shear_distance, "
+                                       "{:g} m: no snapshot is taken there",
+                                       file.string(), fmt::join(beyond, ", "), beyond.size() == 1 ? "is" : "are",
+                                       out.spec.shear_distance));
   return out;
+}
+
+void print_warnings(const ShearBoxScene& box) {
+  for (const std::string& w : box.warnings) std::fprintf(stderr, "%s\n", w.c_str());
 }
 
 }  // namespace shearbox

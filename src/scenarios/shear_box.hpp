@@ -59,6 +59,9 @@ struct ShearBoxSpec {
   LidSpec lid;
 
   double diameter() const { return 2.0 * radius; }
+  // Whether the shear reaches a displacement d, m (to a relative 1e-9: a sum of intervals that
+  // should land on the shear distance may pass it by round-off).
+  bool shear_reaches(double d) const { return d <= shear_distance * (1.0 + 1e-9); }
 };
 
 // Wall indices of the box in the scene.
@@ -71,7 +74,13 @@ struct ShearBoxScene {
   Scene scene;
   ShearBoxSpec spec;
   ShearBoxWalls walls;
+  // What is allowed but probably not meant (a snapshot beyond the shear), each naming the file,
+  // the key and the value; `check` and `run` print them (print_warnings), nothing refuses them.
+  std::vector<std::string> warnings;
 };
+
+// Prints each warning of the box on stderr, one line each.
+void print_warnings(const ShearBoxScene& box);
 
 // Reads the [shear_box] table into the spec (problems to the table's diagnostics).
 ShearBoxSpec read_shear_box(ConfigTable& table);

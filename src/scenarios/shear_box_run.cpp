@@ -296,10 +296,10 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   // Snapshots at the listed displacements and every so often.
   std::map<std::uint64_t, std::string> snapshot_steps;
   const double step_shift = spec.shear_speed * dt;
-  for (double d = 0.0; d <= spec.shear_distance * (1.0 + 1e-9); d += spec.snapshot_every)
+  for (double d = 0.0; spec.shear_reaches(d); d += spec.snapshot_every)
     snapshot_steps[std::uint64_t(std::llround(d / step_shift))] = "every";
   for (double d : spec.snapshot_at)
-    if (d <= spec.shear_distance * (1.0 + 1e-9)) snapshot_steps[std::uint64_t(std::llround(d / step_shift))] = displacement_label(d);
+    if (spec.shear_reaches(d)) snapshot_steps[std::uint64_t(std::llround(d / step_shift))] = displacement_label(d);
   auto shear_displacement = [&] { return std::abs(world.walls()[box.walls.floor].displacement.x); };
 
   if (!shear_started) {

@@ -62,6 +62,7 @@ void run_sweep(const SweepPlan& plan, const RunOptions& options, int rank, int r
     o.push_back(fmt::format("simulation.seed={}", item.seed));
     boxes.push_back(load_shear_box(plan.config, o));
   }
+  if (rank == 0) print_warnings(boxes.front());  // the same for every run of the series
   if (rank == 0) prepare_output_dir(options.out, options.force);
   barrier();
 

@@ -297,6 +297,22 @@ TEST(BadInput, StepBeyondTheLimitRunsWhenTheSceneSaysWarn) {
   EXPECT_NE(read_text(dir / "out" / "summary.json").find("\"within_limit\": false"), std::string::npos);
 }
 
+// A shorter shear than the snapshot list (a reduced run by --set) runs, and names the snapshots
+// it leaves out; the paper's own list raises nothing.
+TEST(BadInput, SnapshotsBeyondTheShearAreNamed) {
+  ScratchDir dir;
+  const std::string paper_config = std::string(SHEARBOX_SOURCE_DIR) + "/configs/paper.toml";
+  const ProgramResult shorter = run_program({"check", paper_config, "--set", "shear_box.shear_distance=2.2e-3"}, dir.path());
+  EXPECT_EQ(shorter.exit_code, 0) << shorter.output;
+  EXPECT_NE(shorter.output.find("paper.toml: warning: shear_box.record.snapshots_at: 0.00237, 0.004 m are beyond "
+                                "shear_box.shear_distance, 0.0022 m: no snapshot is taken there"),
+            std::string::npos)
+      << shorter.output;
+  const ProgramResult full = run_program({"check", paper_config}, dir.path());
+  EXPECT_EQ(full.exit_code, 0) << full.output;
+  EXPECT_EQ(full.output.find("warning"), std::string::npos) << full.output;
+}
+
 TEST(BadInput, NonEmptyOutputFolderIsRefusedWithoutForce) {
   ScratchDir dir;
   write_text(dir / "scene.toml", base_scene);
