@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include "paper_constants.hpp"
+#include "touching_lattice.hpp"
 #include "engine/pair_kernels.hpp"
 #include "vector_isas.hpp"
 #include "scene/generators.hpp"
@@ -351,12 +352,16 @@ TEST(Determinism, RunTimesItsCallbacksOnce) {
   using namespace std::chrono;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    World bed = random_bed(12000, 0.2, 0.12, 1e-4, 3);
+    // A bed pressing together, whose steps (about 1 ms each here) are long against the few
+    // microseconds the threads take to meet in a callback: grains falling apart take 20 us a step,
+    // and the bounds below then leave room for 5 us of meeting a step, which a loaded machine exceeds.
+    World bed = touching_lattice(12000, Scheme::implicit_dashpots, 1e-4);
     const auto warm = steady_clock::now();
     bed.run(20);
     ASSERT_EQ(bed.threaded(), threads == 2);
-    // Each nap as long as two steps, so that the naps outweigh the steps (under the sanitizers too).
-    const auto nap_length = std::max<steady_clock::duration>(milliseconds(1), (steady_clock::now() - warm) / 10);
+    // Each nap as long as a step, so that the naps outweigh a quarter of the steps (under the
+    // sanitizers too) and counting them twice would show.
+    const auto nap_length = std::max<steady_clock::duration>(microseconds(200), (steady_clock::now() - warm) / 20);
     double own = 0.0;  // the callbacks' time on thread 0 by their own clock
     auto nap = [&] {
       const auto from = steady_clock::now();
