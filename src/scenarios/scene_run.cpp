@@ -12,6 +12,7 @@
 #include "output/json_file.hpp"
 #include "engine/world_state.hpp"
 #include "scenarios/checkpoint.hpp"
+#include "scene/config_text.hpp"
 #include "scenarios/energy_budget.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
@@ -22,7 +23,7 @@ namespace shearbox {
 
 void write_resolved_config(const Scene& scene, const std::filesystem::path& dir) {
   std::ostringstream text;
-  text << "# The configuration as run (" << scene.source.string() << "), every default filled in.\n" << scene.resolved << "\n";
+  text << "# The configuration as run (" << scene.source.string() << "), every default filled in.\n" << config_text(scene.resolved);
   write_file_atomically(dir / "config.toml", text.str());
 }
 
