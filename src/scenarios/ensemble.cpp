@@ -1,26 +1,23 @@
 #include "scenarios/ensemble.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
-#include <optional>
 #include <sstream>
 #include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <omp.h>
 
-#include "engine/guards.hpp"
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
+#include "scenarios/run_pool.hpp"
 #include "scenarios/shear_box_run.hpp"
 
 namespace shearbox {
@@ -67,38 +64,21 @@ EnsembleResult run_ensemble(const std::filesystem::path& config, const std::vect
   result.out = options.out;
   result.runs.resize(seeds.size());
   const auto start = std::chrono::steady_clock::now();
-  std::atomic<std::size_t> next{0};
   std::mutex print;
-  std::vector<std::string> errors(seeds.size());
-  std::vector<std::optional<GuardViolation>> stopped(seeds.size());
-  auto worker = [&] {
-    omp_set_num_threads(1);  // one realisation a core
-    for (std::size_t k = next++; k < seeds.size(); k = next++) {
-      RunOptions o = options;
-      o.out = options.out / fmt::format("seed_{}", seeds[k]);
-      o.quiet = true;
-      try {
+  const unsigned wanted = options.parallel_runs > 0 ? unsigned(options.parallel_runs) : std::thread::hardware_concurrency();
+  run_pool(
+      seeds.size(), wanted,
+      [&](std::size_t k) {
+        RunOptions o = options;
+        o.out = options.out / fmt::format("seed_{}", seeds[k]);
+        o.quiet = true;
         result.runs[k] = run_shear_box(boxes[k], o);
         std::lock_guard<std::mutex> lock(print);
         if (!options.quiet)
           std::fprintf(stderr, "seed %llu done in %.1f s -> %s\n", static_cast<unsigned long long>(seeds[k]),
                        result.runs[k].wall_time_s, o.out.string().c_str());
-      } catch (const RunGuardError& e) {  // kept as such: the program exits with code 3
-        errors[k] = e.what();
-        stopped[k] = e.violation();
-      } catch (const std::exception& e) {
-        errors[k] = e.what();
-      }
-    }
-  };
-  const unsigned wanted = options.parallel_runs > 0 ? unsigned(options.parallel_runs) : std::thread::hardware_concurrency();
-  const unsigned cores = std::max(1u, std::min<unsigned>(wanted, unsigned(seeds.size())));
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < cores; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  for (std::size_t k = 0; k < seeds.size(); ++k)
-    if (stopped[k]) throw RunGuardError(*stopped[k], fmt::format("seed {}: {}", seeds[k], errors[k]));
-    else if (!errors[k].empty()) throw std::runtime_error(fmt::format("seed {}: {}", seeds[k], errors[k]));
+      },
+      [&](std::size_t k) { return fmt::format("seed {}", seeds[k]); });
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summarise_ensemble(options.out, seeds);
   return result;

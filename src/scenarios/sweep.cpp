@@ -1,6 +1,5 @@
 #include "scenarios/sweep.hpp"
 
-#include <atomic>
 #include <cstdio>
 #include <mutex>
 #include <sstream>
@@ -8,10 +7,10 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <omp.h>
 
 #include "output/json_file.hpp"
 #include "scenarios/output_dir.hpp"
+#include "scenarios/run_pool.hpp"
 #include "scenarios/shear_box_run.hpp"
 
 namespace shearbox {
@@ -68,36 +67,25 @@ void run_sweep(const SweepPlan& plan, const RunOptions& options, int rank, int r
 
   std::vector<std::size_t> mine;
   for (std::size_t k = std::size_t(rank); k < items.size(); k += std::size_t(ranks)) mine.push_back(k);
-  std::atomic<std::size_t> next{0};
   std::mutex print;
-  std::vector<std::string> errors(items.size());
-  auto worker = [&] {
-    omp_set_num_threads(1);  // one run a core: results do not depend on it
-    for (std::size_t m = next++; m < mine.size(); m = next++) {
-      const std::size_t k = mine[m];
-      RunOptions o = options;
-      o.out = options.out / items[k].dir;
-      o.quiet = true;
-      o.force = true;
-      try {
+  const unsigned cores = ranks > 1 ? 1u
+                         : std::max(1u, options.parallel_runs > 0 ? unsigned(options.parallel_runs)
+                                                                  : std::thread::hardware_concurrency());
+  run_pool(
+      mine.size(), cores,
+      [&](std::size_t m) {
+        const std::size_t k = mine[m];
+        RunOptions o = options;
+        o.out = options.out / items[k].dir;
+        o.quiet = true;
+        o.force = true;
         const RunResult r = run_shear_box(boxes[k], o);
         std::lock_guard<std::mutex> lock(print);
         if (!options.quiet)
           std::fprintf(stderr, "sigma %g kPa, seed %llu: done in %.1f s\n", items[k].normal_stress_kpa,
                        static_cast<unsigned long long>(items[k].seed), r.wall_time_s);
-      } catch (const std::exception& e) {
-        errors[k] = e.what();
-      }
-    }
-  };
-  const unsigned cores = ranks > 1 ? 1u
-                         : std::max(1u, options.parallel_runs > 0 ? unsigned(options.parallel_runs)
-                                                                  : std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::min<std::size_t>(cores, std::max<std::size_t>(mine.size(), 1)); ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  for (std::size_t k = 0; k < items.size(); ++k)
-    if (!errors[k].empty()) throw std::runtime_error(fmt::format("{}: {}", items[k].dir.string(), errors[k]));
+      },
+      [&](std::size_t m) { return items[mine[m]].dir.string(); });
   barrier();
   if (rank != 0) return;
   nlohmann::json runs = nlohmann::json::array();

@@ -134,6 +134,25 @@ TEST(RunGuard, GrainLeavingTheDomainStopsTheRunWithExitCode3) {
   EXPECT_NEAR(std::stod(tracks.substr(last)), 0.019, 1e-9) << tracks;
 }
 
+// A guard that stops one run of a series stops the program with code 3 too, named by the run.
+TEST(RunGuard, SeriesStoppedByAGuardExitWithCode3) {
+  ScratchDir dir;
+  const std::string config = std::string(SHEARBOX_SOURCE_DIR) + "/configs/";
+  const std::vector<std::string> reduced = {"--quiet", "--set", "shear_box.grain_count=200", "--set",
+                                            "shear_box.consolidation=0.01", "--set", "shear_box.shear_distance=1e-5",
+                                            "--set", "guards.domain=[0.0, 0.0, 0.001, 0.001]", "--set", "guards.check_every=1"};
+  std::vector<std::string> sweep = {"sweep", config + "normal-load.toml", "--normal-stress", "1,2", "--out", "sweep"};
+  sweep.insert(sweep.end(), reduced.begin(), reduced.end());
+  const ProgramResult s = run_program(sweep, dir.path());
+  EXPECT_EQ(s.exit_code, 3) << s.output;
+  EXPECT_NE(s.output.find("sigma_1kPa/seed_1: run stopped by a guard at step 1"), std::string::npos) << s.output;
+  std::vector<std::string> seeds = {"run", config + "paper.toml", "--seeds", "1,2", "--out", "seeds"};
+  seeds.insert(seeds.end(), reduced.begin(), reduced.end());
+  const ProgramResult e = run_program(seeds, dir.path());
+  EXPECT_EQ(e.exit_code, 3) << e.output;
+  EXPECT_NE(e.output.find("seed 1: run stopped by a guard at step 1"), std::string::npos) << e.output;
+}
+
 TEST(RunGuard, GrainsSinkingIntoEachOtherStopTheRun) {
   ScratchDir dir;
   write_text(dir / "sinking.toml", sinking);
