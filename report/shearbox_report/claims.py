@@ -33,7 +33,8 @@ FIT_STEP_MM = 1.0              # claim 2: fit window
 BURST_FACTOR = 10.0            # claim 3: p95 speed above this times its shear-stage median
 NEAR_WALL_DIAMETERS = 10       # claim 3
 NEAR_WALL_FRACTION = 2.0 / 3.0 # claim 3
-DROP_WINDOW_MM = 0.2           # claim 4: the failure's drop is found within this much shear
+DROP_WINDOW_MM = 0.2           # claim 4: the failure's drop is found within this much shear, unless
+                               # summary.json gives the run's own (failure_window_mm)
 DROP_FRACTION = 0.10           # claim 4
 PEAK_TOLERANCE_MM = 0.01       # claim 4: the peak at f is the highest row within this of f
 EDGE_MM = 1e-9                 # window edges: displacements like 2.37 - 0.87 are not exact
@@ -199,38 +200,38 @@ def claim3(run):
 
 
 # --- 4. critical failure ------------------------------------------------------------------------
-def failure_from_series(d, upper):
+def failure_from_series(d, upper, window_mm=DROP_WINDOW_MM):
     """The critical failure recomputed from the time series: the largest drop of the upper sum
-    within 0.2 mm, at the peak that precedes it."""
+    within window_mm, at the peak that precedes it."""
     if len(d) < 2:
         return {"f_mm": float("nan"), "drop_N_per_m": float("nan"), "drop_fraction": float("nan")}
-    peak, drop, trough = stats.largest_drop(d, upper, DROP_WINDOW_MM)
+    peak, drop, trough = stats.largest_drop(d, upper, window_mm)
     return {"f_mm": float(d[peak]), "drop_N_per_m": drop,
             "drop_fraction": drop / upper[peak] if upper[peak] else float("nan"),
             "trough_mm": float(d[trough])}
 
 
-def drop_at(d, upper, f):
+def drop_at(d, upper, f, window_mm=DROP_WINDOW_MM):
     """The drop at a given f: from the highest row within 0.01 mm of f (always including the row
-    nearest f) to the lowest value in the 0.2 mm after it."""
+    nearest f) to the lowest value in the window_mm after it."""
     near = np.abs(d - f) <= PEAK_TOLERANCE_MM
     near[int(np.argmin(np.abs(d - f)))] = True
     candidates = np.flatnonzero(near)
     peak = int(candidates[np.argmax(upper[candidates])])
-    drop, trough = stats.drop_after(d, upper, peak, DROP_WINDOW_MM)
+    drop, trough = stats.drop_after(d, upper, peak, window_mm)
     fraction = drop / upper[peak] if upper[peak] else float("nan")
     return {"peak_mm": float(d[peak]), "peak_N_per_m": float(upper[peak]),
             "drop_N_per_m": drop, "drop_fraction": float(fraction), "trough_mm": float(d[trough])}
 
 
-def critical_failure_test(d, upper, lower, f):
+def critical_failure_test(d, upper, lower, f, window_mm=DROP_WINDOW_MM):
     d, upper, lower = (np.asarray(v, dtype=float) for v in (d, upper, lower))
     before = (d <= f + EDGE_MM) & np.isfinite(upper) & np.isfinite(lower)
     slope_upper = slope_lower = float("nan")
     if before.sum() >= 2 and np.ptp(d[before]) > 0:
         slope_upper = stats.linear_fit(d[before], upper[before])[1]
         slope_lower = stats.linear_fit(d[before], lower[before])[1]
-    drop = drop_at(d, upper, f)
+    drop = drop_at(d, upper, f, window_mm)
     measured = {"f_mm": f, "slope_upper_N_per_m_per_mm": float(slope_upper),
                 "slope_lower_N_per_m_per_mm": float(slope_lower), **drop}
     threshold = {"slope_upper_N_per_m_per_mm": "> 0", "slope_lower_N_per_m_per_mm": "< 0",
@@ -243,8 +244,8 @@ def failure_mm(run):
     """f: summary.json critical_failure.shear_displacement_mm, else recomputed from the series."""
     f = run.failure_mm()
     if f is None:
-        f = failure_from_series(run.shear("shear_displacement_mm"),
-                                run.shear("contact_force_sum_upper_N_per_m"))["f_mm"]
+        f = failure_from_series(run.shear("shear_displacement_mm"), run.shear("contact_force_sum_upper_N_per_m"),
+                                run.failure_window_mm(DROP_WINDOW_MM))["f_mm"]
     return f
 
 
@@ -252,13 +253,15 @@ def claim4(run):
     d = run.shear("shear_displacement_mm")
     upper = run.shear("contact_force_sum_upper_N_per_m")
     lower = run.shear("contact_force_sum_lower_N_per_m")
-    recomputed = failure_from_series(d, upper)
+    window = run.failure_window_mm(DROP_WINDOW_MM)
+    recomputed = failure_from_series(d, upper, window)
     f = failure_mm(run)
-    measured, threshold, holds = critical_failure_test(d, upper, lower, f)
+    measured, threshold, holds = critical_failure_test(d, upper, lower, f, window)
+    measured["window_mm"] = window
     measured["f_source"] = "summary.json" if run.failure_mm() is not None else "timeseries"
     measured["f_recomputed_mm"] = recomputed["f_mm"]
     measured["drop_fraction_recomputed"] = recomputed["drop_fraction"]
-    agree = abs(recomputed["f_mm"] - f) <= DROP_WINDOW_MM
+    agree = abs(recomputed["f_mm"] - f) <= window
     measured["f_agrees_with_timeseries"] = bool(agree)
     summary_drop = run.summary.get("critical_failure", {}).get("drop_fraction")
     if summary_drop is not None:
@@ -270,7 +273,7 @@ def claim4(run):
     top = int(np.nanargmax(upper)) if len(upper) else 0
     measured["upper_max_mm"] = float(d[top]) if len(d) else float("nan")
     measured["upper_max_N_per_m"] = float(upper[top]) if len(upper) else float("nan")
-    if len(d) and abs(d[top] - measured["peak_mm"]) > DROP_WINDOW_MM:
+    if len(d) and abs(d[top] - measured["peak_mm"]) > window:
         notes.append("the upper sum is largest at %.3f mm (%.4g N/m), not at f (%.4g N/m): the paper "
                      "has its maximum at the failure" % (d[top], upper[top], measured["peak_N_per_m"]))
     # A bed still ringing from its consolidation (the paper's 1 s does not bring it to rest)
@@ -282,7 +285,7 @@ def claim4(run):
             notes.append("the bed still rings from its consolidation as the shear starts: its kinetic "
                          "energy over the first %.1f mm is %.1f times its median over the rest of "
                          "the shear" % (RINGING_MM, ringing))
-    end = ending_drop(d, upper)
+    end = ending_drop(d, upper, window)
     measured.update(end)
     if end["drop_at_end_N_per_m"] >= END_DROP_SHARE * measured["drop_N_per_m"] > 0:
         notes.append("the run ends while the upper sum falls: %.3g N/m (%.1f %%) since %.3f mm, "
@@ -303,15 +306,15 @@ def start_ringing(d, kinetic):
     return float(np.mean(early) / np.median(late))
 
 
-def ending_drop(d, upper):
+def ending_drop(d, upper, window_mm=DROP_WINDOW_MM):
     """How far the upper sum has fallen at the last row from its highest row in the last
-    DROP_WINDOW_MM of shear: a failure under way when the run ends, which the search for the
+    window_mm of shear: a failure under way when the run ends, which the search for the
     largest drop cannot judge whole."""
     d, upper = np.asarray(d, dtype=float), np.asarray(upper, dtype=float)
     if len(d) < 2:
         return {"drop_at_end_N_per_m": 0.0, "drop_at_end_fraction": 0.0,
                 "drop_at_end_from_mm": float(d[-1]) if len(d) else float("nan")}
-    tail = np.flatnonzero(d >= d[-1] - DROP_WINDOW_MM - EDGE_MM)
+    tail = np.flatnonzero(d >= d[-1] - window_mm - EDGE_MM)
     peak = int(tail[np.argmax(upper[tail])])
     drop = float(upper[peak] - upper[-1])
     return {"drop_at_end_N_per_m": drop,

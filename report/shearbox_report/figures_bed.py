@@ -71,7 +71,8 @@ def failure_snapshots(run):
     and the one nearest the bottom of the drop (where the failure has happened)."""
     f = claims.failure_mm(run)
     d = run.shear("shear_displacement_mm")
-    trough = claims.drop_at(d, run.shear("contact_force_sum_upper_N_per_m"), f)["trough_mm"]
+    trough = claims.drop_at(d, run.shear("contact_force_sum_upper_N_per_m"), f,
+                            run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
     before = snapshots.nearest(run, f, before_mm=f + 1e-9)
     after = snapshots.nearest(run, trough, after_mm=f + 1e-9)
     return f, before, after
@@ -122,8 +123,8 @@ def burst_snapshot(run):
     drop, when the bed is still quiet (the dense snapshots are 0.01 mm apart, the burst lasts a
     few of them). Falls back to the snapshot nearest f when none lies in the drop."""
     f = claims.failure_mm(run)
-    trough = claims.drop_at(run.shear("shear_displacement_mm"),
-                            run.shear("contact_force_sum_upper_N_per_m"), f)["trough_mm"]
+    trough = claims.drop_at(run.shear("shear_displacement_mm"), run.shear("contact_force_sum_upper_N_per_m"), f,
+                            run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
     d = run.snapshots["shear_displacement_mm"]
     best, best_p95 = None, -1.0
     for k in np.flatnonzero((d > f + 1e-9) & (d <= trough + 1e-9)):

@@ -180,6 +180,12 @@ class Run:
         value, _ = _lookup(self.summary, [("critical_failure", "shear_displacement_mm")])
         return value
 
+    def failure_window_mm(self, default):
+        """The shear within which the run sought the failure's drop (shear_box.record.failure_window),
+        or `default` for a summary written before summary.json gave it."""
+        value, _ = _lookup(self.summary, [("failure_window_mm",)])
+        return default if value is None else value
+
     def dt_s(self):
         value, _ = _lookup(self.summary, [("dt_s",)])
         return value

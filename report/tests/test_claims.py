@@ -37,6 +37,9 @@ class SeriesOnly:
     def failure_mm(self):
         return self.f_mm
 
+    def failure_window_mm(self, default):
+        return self.summary.get("failure_window_mm", default)
+
 
 class SevenClaims(unittest.TestCase):
     @classmethod
@@ -114,6 +117,22 @@ class SevenClaims(unittest.TestCase):
         self.assertIn("ends while the upper sum falls", note)  # 57 N/m against 60 at f
         upper[d > 3.9] = upper[390]  # a level end: no note
         self.assertNotIn("ends while", claims.claim4(SeriesOnly(d, upper, f_mm=2.0))["note"])
+
+    def test_claim4_seeks_the_drop_within_the_runs_own_window(self):
+        # A fall of 90 N/m spread over the 0.3 mm after f: the default 0.2 mm window holds 60 of it,
+        # a run that sought its failure over 0.4 mm (shear_box.record.failure_window) all of it.
+        d = np.linspace(0.0, 4.0, 401)
+        upper = np.where(d <= 2.0, 400.0 + 30.0 * d, 460.0 - 300.0 * np.minimum(d - 2.0, 0.3))
+        run = SeriesOnly(d, upper, f_mm=2.0)
+        run.columns["contact_force_sum_upper_N_per_m"] = upper  # without SeriesOnly's own drop
+        default = claims.claim4(run)["measured"]
+        self.assertEqual(default["window_mm"], claims.DROP_WINDOW_MM)
+        self.assertAlmostEqual(default["drop_N_per_m"], 60.0)
+        run.summary["failure_window_mm"] = 0.4
+        wide = claims.claim4(run)["measured"]
+        self.assertEqual(wide["window_mm"], 0.4)
+        self.assertAlmostEqual(wide["drop_N_per_m"], 90.0)
+        self.assertAlmostEqual(wide["trough_mm"], 2.3)
 
     def test_claim4_notes_a_bed_still_ringing_as_the_shear_starts(self):
         d = np.linspace(0.0, 4.0, 401)

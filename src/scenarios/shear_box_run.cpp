@@ -414,6 +414,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       {"upper_window_m", {{"x0", window.x0}, {"y0", window.y0}, {"x1", window.x1}, {"y1", window.y1}}},
       {"walls", walls},
       {"critical_failure", critical},
+      {"failure_window_mm", spec.failure_window * 1e3},  // the drop's search window, for the report's check of it
       {"lid", lid.summary(scene)},
       {"shear_results", results.summary()},
       {"momentum_balance",
