@@ -1,5 +1,5 @@
 #pragma once
-// The benchmarks' bed: N disks of the paper (1 mm, 1607 kg/m^2) 60 rows deep, from a hex lattice
+// The benchmarks' bed: N disks of the paper (1 mm, 1607 kg/m^3, 1 m deep) 60 rows deep, from a hex lattice
 // of touching disks, in a box as wide as N needs (a 1 000 000-grain bed is 16.7 m wide), with the
 // paper's Table 1 between grains and against the walls. One definition, so that engine_bench and
 // scaling time the same bed.

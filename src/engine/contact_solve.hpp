@@ -1,8 +1,10 @@
 #pragma once
 // The arithmetic of one contact within a step (docs/integrator.md): its relative velocity, the
-// impulse it exchanges, and one Gauss-Seidel visit of its implicit dashpots. Shared by the
-// scalar loops and written again, operation for operation, in the vector kernel
-// (pair_kernels_avx512.cpp), so that both give the same bits.
+// impulse it exchanges, and one Gauss-Seidel visit of its implicit dashpots. Used by the scalar
+// pair loops (pair_kernels.cpp) and the wall contacts (world.cpp), and written again, operation
+// for operation, in the vector kernels (pair_kernels_avx2.cpp, pair_kernels_avx512.cpp), so that
+// all give the same bits: a change here is a change to all three files, which
+// tests/engine/pair_kernels_test.cpp compares bit for bit.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

@@ -30,8 +30,9 @@ struct GuardViolation {
 // outside the domain. Every grain of that kind is listed.
 std::optional<GuardViolation> check_guards(const World& world, const GuardSettings& settings);
 
-// Cheap part of the check, for every step: true when every grain's position, velocity and spin,
-// and every wall's force, are finite.
+// Cheap part of the check, for every step: true when every grain's position is finite and its
+// velocity and spin can be squared (a finite speed beyond 1e154 m/s has an infinite kinetic
+// energy), and every wall's force and displacement are finite.
 bool state_is_finite(const World& world);
 
 // A run stopped by a guard; the program exits with code 3.

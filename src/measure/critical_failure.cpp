@@ -15,7 +15,7 @@ Drop largest_drop(std::span<const double> x, std::span<const double> y, double w
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Drop best;
   best.drop = nan;
-  // Indices of the window (x[i], x[i] + window], ascending, their y strictly increasing from
+  // Indices of the window (x[i], x[i] + window], ascending, their y non-decreasing from
   // the front: the front is the window's (earliest) minimum. Both ends only move forward.
   std::deque<std::size_t> candidates;
   std::size_t next = 0;

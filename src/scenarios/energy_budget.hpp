@@ -35,8 +35,7 @@ class EnergyBudget {
   std::vector<CsvValue> row(const World& world) const;
   nlohmann::json summary(const World& world) const;
 
-  // Checkpoints (scenarios/checkpoint.hpp): everything the budget has accumulated.
-  // For checkpoints: the budget's state in a checkpoint's bytes.
+  // For checkpoints (scenarios/checkpoint.hpp): everything the budget has accumulated.
   void save(ByteWriter& out) const;
   void load(ByteReader& in);
 

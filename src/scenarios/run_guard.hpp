@@ -27,7 +27,6 @@ class RunGuard {
   }
   // The full check now; throws RunGuardError after writing the diagnostic snapshot.
   void check(const World& world) const;
-  const GuardSettings& settings() const { return settings_; }
 
  private:
   GuardSettings settings_;

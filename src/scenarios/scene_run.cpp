@@ -1,10 +1,8 @@
 #include "scenarios/scene_run.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "output/atomic_file.hpp"

@@ -85,7 +85,8 @@ void print_warnings(const ShearBoxScene& box);
 // Reads the [shear_box] table into the spec (problems to the table's diagnostics).
 ShearBoxSpec read_shear_box(ConfigTable& table);
 
-// Builds walls, grains (seeded random placement without overlap) and the two stages.
+// Builds walls, grains (seeded random placement without overlap) and the stages: consolidation,
+// loading (with a lid) and shear.
 ShearBoxWalls build_shear_box(const ShearBoxSpec& spec, Scene& scene, ConfigTable& table);
 
 // Scales every stiffness (dashpots and step to match) so that kn/(sigma L) >= stiffness_number.

@@ -39,7 +39,6 @@ class ShearBoxProbes {
   };
   double last_upper_sum() const { return last_upper_sum_; }
   FastGrains last_fast_grains() const { return last_fast_; }
-  double upper_window_top() const { return upper_window_.y1; }
   // Accumulated over the shear stage: sum of |residual| and of |terms| of the momentum balance.
   double balance_residual_sum() const { return balance_abs_residual_; }
   double balance_term_sum() const { return balance_abs_terms_; }

@@ -61,7 +61,6 @@ class ConfigTable {
 
   void error(const std::string& key, const std::string& message);
   const std::string& path() const { return path_; }
-  const std::string& file() const { return file_; }
   std::int64_t line_of(const std::string& key) const;
 
  private:
@@ -79,7 +78,6 @@ class ConfigTable {
   Diagnostics& diagnostics_;
   toml::table& resolved_;
   std::set<std::string> asked_;
-  std::vector<toml::table*> children_;  // resolved sub-tables, kept stable by the owner
 };
 
 }  // namespace shearbox

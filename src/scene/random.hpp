@@ -11,7 +11,6 @@ class Random {
   explicit Random(std::uint64_t seed) : engine_(seed) {}
   double uniform() { return double(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::mt19937_64& engine() { return engine_; }
 
  private:
   std::mt19937_64 engine_;
