@@ -119,10 +119,10 @@ ShearBoxWalls build_shear_box(const ShearBoxSpec& s, Scene& scene, ConfigTable& 
     if (placed < s.grain_count)
       table.error("grain_count", fmt::format("is {}, but only {} grains could be placed at random without overlap", s.grain_count, placed));
   }
-  scene.stages.push_back(Stage{"consolidation", s.consolidation, {}});
-  if (s.lid.mode != LidSpec::Mode::none) scene.stages.push_back(Stage{"loading", s.lid.loading_time, {}});
+  scene.stages.push_back(Stage{kConsolidationStage, s.consolidation, {}});
+  if (s.lid.mode != LidSpec::Mode::none) scene.stages.push_back(Stage{kLoadingStage, s.lid.loading_time, {}});
   if (s.shear_distance > 0.0)
-    scene.stages.push_back(Stage{"shear", s.shear_distance / s.shear_speed, {{"lower_box", {s.direction * s.shear_speed, 0.0}}}});
+    scene.stages.push_back(Stage{kShearStage, s.shear_distance / s.shear_speed, {{"lower_box", {s.direction * s.shear_speed, 0.0}}}});
   return w;
 }
 

@@ -64,6 +64,12 @@ struct ShearBoxSpec {
   bool shear_reaches(double d) const { return d <= shear_distance * (1.0 + 1e-9); }
 };
 
+// The box's stages, in order (loading only with a lid). Their names are also the `stage` column of
+// timeseries.csv and the energy budget's stages in summary.json.
+inline constexpr const char* kConsolidationStage = "consolidation";
+inline constexpr const char* kLoadingStage = "loading";
+inline constexpr const char* kShearStage = "shear";
+
 // Wall indices of the box in the scene.
 struct ShearBoxWalls {
   std::size_t floor, lower_left, lower_right, lower_lip, upper_left, upper_right, upper_lip;

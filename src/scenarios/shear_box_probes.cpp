@@ -27,7 +27,7 @@ ShearBoxProbes::ShearBoxProbes(const ShearBoxSpec& spec, const ShearBoxWalls& wa
   const Grains& g = world.grains();
   for (std::size_t i = 0; i < g.size(); ++i) upper_[g.id[i]] = g.pos[i].y > spec_.shear_plane;
   interval_.momentum_start = upper_momentum(world);
-  budget_.begin_stage(world, "consolidation");
+  budget_.begin_stage(world, kConsolidationStage);
 }
 
 void ShearBoxProbes::save(ByteWriter& out) const {
@@ -109,7 +109,7 @@ double ShearBoxProbes::upper_momentum(const World& world) const {
 
 void ShearBoxProbes::begin_shear(const World& world) {
   budget_.end_stage(world);
-  budget_.begin_stage(world, "shear");
+  budget_.begin_stage(world, kShearStage);
   shearing_ = true;
   if (walls_.lid != SIZE_MAX) lid_start_y_ = world.walls()[walls_.lid].a.y;
   const double d = spec_.diameter();

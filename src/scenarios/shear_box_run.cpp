@@ -184,7 +184,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   for (const Stage& st : scene.stages) {
     total_steps += stage_steps(st, dt);
     total_time += st.duration;
-    if (st.name == "shear") shear_stage = &st;
+    if (st.name == kShearStage) shear_stage = &st;
   }
   // The stages before shear run first; shear is stage `shear_index` (stages.size(): none).
   const std::size_t shear_index = shear_stage ? std::size_t(shear_stage - scene.stages.data()) : scene.stages.size();
@@ -268,11 +268,11 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     const bool resumed_here = resume && s == first_stage;
     if (!resumed_here) {
       apply_stage(world, scene, stage);
-      if (stage.name == "loading") lid.lower_onto_bed(world);
+      if (stage.name == kLoadingStage) lid.lower_onto_bed(world);
     }
     const std::uint64_t n = stage_steps(stage, dt);
     const std::uint64_t k0 = std::min(resumed_here ? first_k : 0, n);  // the stage's steps done before
-    const bool loading = stage.name == "loading";
+    const bool loading = stage.name == kLoadingStage;
     // Step r of the run is the stage's step k = k0 + r + 1. Between records nothing reads the
     // ledger or the stretches (World::step).
     auto boundary = [&](std::uint64_t k) { return k % every_time == 0 || k == n; };
@@ -327,14 +327,14 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
     if (boundary(k)) {
       const double d = shear_displacement();
       guard.before_record(world);
-      series.row(probes.row(world, "shear", d));
+      series.row(probes.row(world, kShearStage, d));
       failure.add(d, probes.last_upper_sum(), [&](SnapshotState& kept) { capture_box(world, spec, kept); });
       fast_rows.emplace_back(d, probes.last_fast_grains());
       results.add(d, probes.last_stresses());
     }
     if (const auto it = snapshot_steps.find(k); it != snapshot_steps.end())
       snapshots.list(shear_displacement(), it->second);
-    progress.update("shear", world.time(), step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
+    progress.update(kShearStage, world.time(), step, fmt::format("{:.3f} mm", shear_displacement() * 1e3));
     if (boundary(k)) at_record(shear_index, k, true);
     if (k < shear_steps) lid.drive(world, hold_stress);  // for the next step
   };
