@@ -2,20 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <map>
 #include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/parallel.hpp"
 #include "engine/world_state.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
-#include "output/pvd_collection.hpp"
-#include "output/snapshot_writer.hpp"
 #include "scenarios/checkpoint.hpp"
 #include "scenarios/failure_tracker.hpp"
 #include "scenarios/lid_servo.hpp"
@@ -24,124 +20,11 @@
 #include "scenarios/progress.hpp"
 #include "scenarios/run_guard.hpp"
 #include "scenarios/shear_box_probes.hpp"
+#include "scenarios/snapshot_log.hpp"
 #include "scenarios/world_setup.hpp"
 
 namespace shearbox {
 namespace {
-
-// The state a snapshot of the box writes: the world's records and the free surface over the box.
-void capture_box(const World& world, const ShearBoxSpec& spec, SnapshotState& state) {
-  capture_snapshot(world, state);
-  state.surface = surface_profile(world, spec);
-}
-
-// Snapshot files, their index and the two ParaView collections, kept in step.
-class SnapshotLog {
- public:
-  SnapshotLog(const std::filesystem::path& out, CsvMode mode)
-      : folder_(out / "snapshots"),
-        index_((std::filesystem::create_directories(folder_), folder_ / "index.csv"),
-               {"index", "time_s", "shear_displacement_mm", "label"}, mode),
-        grains_(out / "grains.pvd"),
-        contacts_(out / "contacts.pvd") {}
-
-  // Checkpoints: the next index and both collections' entries (index.csv is cut back and
-  // appended to like the other files).
-  struct Saved {
-    int next = 0;
-    std::vector<PvdCollection::Entry> grains, contacts;
-  };
-  static Saved read(ByteReader& in) {
-    Saved s;
-    s.next = in.get<int>();
-    for (auto* list : {&s.grains, &s.contacts}) {
-      const auto n = std::size_t(in.get<std::uint64_t>());
-      for (std::size_t k = 0; k < n; ++k) {
-        const double t = in.get<double>();
-        list->push_back({t, in.get_string()});
-      }
-    }
-    return s;
-  }
-  void restore(Saved s) {
-    next_ = s.next;
-    grains_.restore(std::move(s.grains));
-    contacts_.restore(std::move(s.contacts));
-  }
-  void save(ByteWriter& out) const {
-    out.put(next_);
-    for (const PvdCollection* c : {&grains_, &contacts_}) {
-      out.put(std::uint64_t(c->entries().size()));
-      for (const PvdCollection::Entry& e : c->entries()) {
-        out.put(e.time_s);
-        out.put(e.file);
-      }
-    }
-  }
-
-  // A snapshot of `world` now.
-  void write(const World& world, const ShearBoxSpec& spec, double displacement, const std::string& label) {
-    capture_box(world, spec, now_);
-    write(now_, displacement, label);
-  }
-  // A snapshot of a captured state (the failure tracker's), its files formatted and written by
-  // two threads when the program has them.
-  void write(const SnapshotState& state, double displacement, const std::string& label) {
-    run_both(true, [&] { format_and_write(state, SnapshotShare::first); },
-             [&] { format_and_write(state, SnapshotShare::second); });
-    add(state.time, displacement, label);
-  }
-
-  // The same for a step inside World::run, in two calls: write_share() by each thread of the
-  // world's team in its each_thread (thread 0 captures the state, then it formats and writes the
-  // CSVs and thread 1 the VTP files; alone, all five), then list() in its after().
-  void write_share(const World& world, const ShearBoxSpec& spec, int thread, bool team) {
-    if (thread == 0) guarded(0, [&] { capture_box(world, spec, now_); });
-    if (team) barrier_.wait(thread);  // the state is captured
-    const SnapshotShare share = !team ? SnapshotShare::all : thread == 0 ? SnapshotShare::first : SnapshotShare::second;
-    guarded(thread, [&] { format_and_write(now_, share); });
-  }
-  void list(double displacement, const std::string& label) {
-    for (std::exception_ptr& e : error_)
-      if (e) std::rethrow_exception(std::exchange(e, nullptr));
-    add(now_.time, displacement, label);
-  }
-
- private:
-  // each_thread must not throw: list() does.
-  template <class Work>
-  void guarded(int thread, Work&& work) {
-    try {
-      work();
-    } catch (...) {
-      if (!error_[thread]) error_[thread] = std::current_exception();
-    }
-  }
-  // One share's files, formatted and written: each thread writes its own.
-  void format_and_write(const SnapshotState& state, SnapshotShare share) {
-    const SnapshotPaths paths{folder_, next_};
-    format_snapshot(state, paths, share, text_);
-    write_snapshot_text(text_, paths, share);
-  }
-  // Lists the snapshot just written, once all its files are.
-  void add(double time, double displacement, const std::string& label) {
-    const SnapshotPaths paths{folder_, next_};
-    index_.row({std::int64_t(next_), time, displacement * 1e3, label});
-    grains_.add(time, paths.grains_vtp());
-    contacts_.add(time, paths.contacts_vtp());
-    ++next_;
-  }
-
-  std::filesystem::path folder_;
-  CsvWriter index_;
-  PvdCollection grains_, contacts_;
-  int next_ = 0;
-  // Their memory reused by every snapshot: fresh pages cost as much as the digits.
-  SnapshotState now_;
-  SnapshotText text_;
-  std::exception_ptr error_[2];
-  PairBarrier barrier_;  // spins, as the step's own barriers do (engine/parallel.hpp)
-};
 
 std::string displacement_label(double d) {
   std::string s = fmt::format("{:.3f}", d * 1e3);
