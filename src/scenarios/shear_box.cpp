@@ -82,11 +82,9 @@ ShearBoxSpec read_shear_box(ConfigTable& t) {
 }
 
 ShearBoxWalls build_shear_box(const ShearBoxSpec& s, Scene& scene, ConfigTable& table) {
-  std::uint32_t wall_mat = 0, grain_mat = 0;
-  for (std::size_t k = 0; k < scene.materials.size(); ++k) {
-    if (scene.materials[k].name == s.wall_material) wall_mat = std::uint32_t(k);
-    if (scene.materials[k].name == s.grain_material) grain_mat = std::uint32_t(k);
-  }
+  // Both names were checked by load_shear_box().
+  const std::uint32_t wall_mat = find_material(scene, s.wall_material).value_or(0);
+  const std::uint32_t grain_mat = find_material(scene, s.grain_material).value_or(0);
   auto add = [&](const char* name, Vec2 a, Vec2 b, const char* body) {
     scene.walls.push_back(Wall{.name = name, .a = a, .b = b, .material = wall_mat});
     scene.wall_body.push_back(body);
@@ -167,12 +165,9 @@ ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vecto
   out.spec = read_shear_box(*box);
   if (d.empty() && out.spec.lid.mode != LidSpec::Mode::none && out.spec.lid.scale_stiffness)
     scale_for_load(out.spec, scene);
-  for (const std::string* name : {&out.spec.grain_material, &out.spec.wall_material}) {
-    bool known = false;
-    for (const Material& m : scene.materials) known |= m.name == *name;
-    if (!known && !scene.materials.empty())
-      box->error(name == &out.spec.grain_material ? "grain_material" : "wall_material",
-                 fmt::format("names the material \"{}\", which no [[materials]] table defines", *name));
+  if (!scene.materials.empty()) {
+    material_by_name(scene, *box, "grain_material", out.spec.grain_material);
+    material_by_name(scene, *box, "wall_material", out.spec.wall_material);
   }
   if (d.empty()) out.walls = build_shear_box(out.spec, scene, *box);
   box->finish();

@@ -73,9 +73,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   const std::size_t shear_index = shear_stage ? std::size_t(shear_stage - scene.stages.data()) : scene.stages.size();
   std::uint64_t step = 0;
   LidServo lid(spec, box.walls, scene);
-  std::uint32_t grain_material = 0;
-  for (std::size_t m = 0; m < scene.materials.size(); ++m)
-    if (scene.materials[m].name == spec.grain_material) grain_material = std::uint32_t(m);
+  const std::uint32_t grain_material = find_material(scene, spec.grain_material).value_or(0);
   ShearResults results(scene.laws.has(grain_material, grain_material) ? scene.laws.get(grain_material, grain_material).kn : 0.0);
 
   // Where the run stands (docs/checkpoints.md): stage index and steps done in it, whether the

@@ -13,11 +13,14 @@
 #include "scene/generators.hpp"
 
 namespace shearbox {
-namespace {
-
-std::uint32_t material_by_name(const Scene& scene, ConfigTable& table, const std::string& key, const std::string& name) {
+std::optional<std::uint32_t> find_material(const Scene& scene, const std::string& name) {
   for (std::size_t k = 0; k < scene.materials.size(); ++k)
     if (scene.materials[k].name == name) return std::uint32_t(k);
+  return std::nullopt;
+}
+
+std::uint32_t material_by_name(const Scene& scene, ConfigTable& table, const std::string& key, const std::string& name) {
+  if (const auto k = find_material(scene, name)) return *k;
   std::vector<std::string> known;
   for (const Material& m : scene.materials) known.push_back(m.name);
   const std::string near = closest_name(name, known);
@@ -25,6 +28,8 @@ std::uint32_t material_by_name(const Scene& scene, ConfigTable& table, const std
                                near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
   return 0;
 }
+
+namespace {
 
 // Grains from a CSV file: x_m,y_m,radius_m and optionally vx_m_per_s,vy_m_per_s,spin_rad_per_s.
 void read_grain_csv(ConfigTable& t, Scene& scene, const std::filesystem::path& file, std::uint32_t material) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,7 +70,11 @@ struct Scene {
 // diagnostics and leaves a usable (if wrong) value so that reading can go on.
 void read_simulation(ConfigTable& root, Scene& scene);
 void read_materials(ConfigTable& root, Scene& scene);
-// Material index by name, or reports an error at `key` of `table` and returns 0.
+// Index of the material named `name`, or nullopt when no [[materials]] table defines it.
+std::optional<std::uint32_t> find_material(const Scene& scene, const std::string& name);
+// The same, or reports an error at `key` of `table` (with the nearest known name) and returns 0.
+std::uint32_t material_by_name(const Scene& scene, ConfigTable& table, const std::string& key, const std::string& name);
+// material_by_name() of the text at `key`.
 std::uint32_t material_index(const Scene& scene, ConfigTable& table, const std::string& key);
 void read_grains(ConfigTable& root, Scene& scene);
 void read_walls(ConfigTable& root, Scene& scene);

@@ -149,9 +149,9 @@ const std::vector<BadInput> rows = {
     {"unknown_material", {{"material = \"wall\"", "material = \"wal\""}}, "", {},
      {"{file}:{line:\"wal\"}: 'walls[0].material': names the material \"wal\", which no [[materials]] table defines "
       "(did you mean \"wall\"?)"}},
-    {"unknown_grain_material_shear_box", {}, paper, {"shear_box.grain_material=sand"},
-     {"{file}:{line:[shear_box]}: 'shear_box.grain_material': names the material \"sand\", which no [[materials]] "
-      "table defines (given by --set shear_box.grain_material=sand)"}},
+    {"unknown_grain_material_shear_box", {}, paper, {"shear_box.grain_material=grian"},
+     {"{file}:{line:[shear_box]}: 'shear_box.grain_material': names the material \"grian\", which no [[materials]] "
+      "table defines (did you mean \"grain\"?) (given by --set shear_box.grain_material=grian)"}},
     {"bad_set_form", {}, paper, {"shear_box.width"}, {"'shear_box.width': must have the form section.key=value"}},
     {"guards_overlap_fraction_zero", {}, settling, {"guards.max_overlap_fraction=0"},
      {"'guards.max_overlap_fraction': is 0, must be greater than 0 and at most 2"}},
