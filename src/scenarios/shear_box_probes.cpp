@@ -47,8 +47,7 @@ void ShearBoxProbes::save(ByteWriter& out) const {
   for (double d : {interval_start_time_, last_upper_sum_, last_fast_.p95, last_fast_.centroid.x, last_fast_.centroid.y,
                    balance_abs_residual_, balance_abs_terms_, lid_start_y_})
     out.put(d);
-  const Stresses& st = last_stresses_;
-  for (double d : {st.wall, st.upper_box, st.plane, st.normal_plane, st.lid, st.lid_displacement, st.inertial}) out.put(d);
+  out.put(last_stresses_);
 }
 
 void ShearBoxProbes::load(ByteReader& in) {
@@ -72,9 +71,7 @@ void ShearBoxProbes::load(ByteReader& in) {
   for (double* d : {&interval_start_time_, &last_upper_sum_, &last_fast_.p95, &last_fast_.centroid.x,
                     &last_fast_.centroid.y, &balance_abs_residual_, &balance_abs_terms_, &lid_start_y_})
     *d = in.get<double>();
-  Stresses& st = last_stresses_;
-  for (double* d : {&st.wall, &st.upper_box, &st.plane, &st.normal_plane, &st.lid, &st.lid_displacement, &st.inertial})
-    *d = in.get<double>();
+  last_stresses_ = in.get<Stresses>();
 }
 
 std::vector<std::string> ShearBoxProbes::columns() const {

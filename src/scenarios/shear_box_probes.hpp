@@ -44,9 +44,11 @@ class ShearBoxProbes {
   double balance_term_sum() const { return balance_abs_terms_; }
   const Rect& upper_window() const { return upper_window_; }
   // Stresses of the last row, Pa (docs/outputs.md, shear under normal load).
+  // Plain doubles, so that a checkpoint writes a row whole (ByteWriter::put).
   struct Stresses {
     double wall = 0, upper_box = 0, plane = 0, normal_plane = 0, lid = 0, lid_displacement = 0, inertial = 0;
   };
+  static_assert(sizeof(Stresses) == 7 * sizeof(double), "no padding: a checkpoint holds its bytes");
   const Stresses& last_stresses() const { return last_stresses_; }
   EnergyBudget& budget() { return budget_; }
   // Checkpoints (scenarios/checkpoint.hpp): everything the probes hold that the World does not.

@@ -23,18 +23,12 @@ class ShearResults {
   // Checkpoints: the rows so far.
   void save(ByteWriter& out) const {
     out.put_vector(d_);
-    out.put(std::uint64_t(rows_.size()));
-    for (const auto& s : rows_)
-      for (double v : {s.wall, s.upper_box, s.plane, s.normal_plane, s.lid, s.lid_displacement, s.inertial}) out.put(v);
+    out.put_vector(rows_);
   }
   void load(ByteReader& in) {
     d_ = in.get_vector<double>();
-    const auto n = std::size_t(in.get<std::uint64_t>());
-    if (n != d_.size()) throw std::runtime_error("the shear results' rows do not match their displacements");
-    rows_.assign(n, {});
-    for (auto& s : rows_)
-      for (double* v : {&s.wall, &s.upper_box, &s.plane, &s.normal_plane, &s.lid, &s.lid_displacement, &s.inertial})
-        *v = in.get<double>();
+    rows_ = in.get_vector<ShearBoxProbes::Stresses>();
+    if (rows_.size() != d_.size()) throw std::runtime_error("the shear results' rows do not match their displacements");
   }
 
  private:
