@@ -93,8 +93,18 @@ class VtpText {
   std::string file_;
 };
 
+}  // namespace
+
+const std::vector<std::string>& grains_csv_columns() {
+  static const std::vector<std::string> columns{"id", "x_m", "y_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s",
+                                                "radius_m", "layer"};
+  return columns;
+}
+
+namespace {
+
 void format_grains_csv(const SnapshotState& state, const std::filesystem::path& path, std::string& text) {
-  CsvText csv(text, path, {"id", "x_m", "y_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s", "radius_m", "layer"});
+  CsvText csv(text, path, grains_csv_columns());
   for (const SnapshotState::Grain& g : state.grains) csv.row({g.id, g.x, g.y, g.vx, g.vy, g.spin, g.radius, g.layer});
 }
 

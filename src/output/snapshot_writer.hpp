@@ -27,6 +27,9 @@ struct SnapshotPaths {
 };
 
 // Grains in id order, whatever order the engine keeps them in; `layer` is grains.tag.
+// grains_csv_columns() is its header (a guard's diagnostic writes the same file by hand when a
+// value is not finite).
+const std::vector<std::string>& grains_csv_columns();
 void write_grains_csv(const World& world, const std::filesystem::path& path);
 // Active grain-grain contacts (kind "grain"), then active wall contacts (kind "wall", j the wall
 // index); i and j are grain ids, the force is the one on grain i.

@@ -50,7 +50,7 @@ std::filesystem::path write_guard_diagnostic(const World& world, const GuardViol
     std::vector<std::size_t> order(g.size());
     for (std::size_t i = 0; i < g.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return g.id[a] < g.id[b]; });
-    CsvWriter csv(dir / "grains.csv", {"id", "x_m", "y_m", "vx_m_per_s", "vy_m_per_s", "spin_rad_per_s", "radius_m", "layer"});
+    CsvWriter csv(dir / "grains.csv", grains_csv_columns());
     for (std::size_t i : order)
       csv.row({std::int64_t(g.id[i]), value(g.pos[i].x), value(g.pos[i].y), value(g.vel[i].vx), value(g.vel[i].vy),
                value(g.vel[i].w), value(g.radius[i]), std::int64_t(g.tag[i])});
