@@ -5,12 +5,17 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/shear_box.hpp"
 #include "scene/scene.hpp"
 
 namespace shearbox {
 
 // Reads a general scene (docs/scene-format.md).
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+// Reads a shear-box configuration file (docs/scene-format.md, [shear_box]) with --set overrides:
+// its spec, the scene it builds and any warnings.
+ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vector<std::string>& overrides);
 
 // True when the file describes the shear-box scenario (it has a [shear_box] table).
 bool is_shear_box_config(const std::filesystem::path& file);

@@ -6,9 +6,7 @@
 #include <numbers>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
-#include "scene/config_file.hpp"
 #include "scene/generators.hpp"
 
 namespace shearbox {
@@ -146,45 +144,6 @@ void scale_for_load(ShearBoxSpec& spec, Scene& scene) {
         scene.laws.set(a, b, law);
       }
   scene.settings.dt /= std::sqrt(factor);
-}
-
-ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  toml::table table = parse_config_file(file);
-  Diagnostics d;
-  for (const std::string& o : overrides) apply_override(table, o, d);
-  if (!d.empty()) throw ConfigError(d);
-  ShearBoxScene out;
-  Scene& scene = out.scene;
-  scene.source = file;
-  scene.name = file.stem().string();
-  ConfigTable root(table, "", file.string(), d, scene.resolved);
-  read_simulation(root, scene);
-  read_materials(root, scene);
-  auto box = root.table("shear_box");
-  if (!box) throw ConfigError(d);  // not a table ([[shear_box]], a number...): the error is in d
-  out.spec = read_shear_box(*box);
-  if (d.empty() && out.spec.lid.mode != LidSpec::Mode::none && out.spec.lid.scale_stiffness)
-    scale_for_load(out.spec, scene);
-  if (!scene.materials.empty()) {
-    material_by_name(scene, *box, "grain_material", out.spec.grain_material);
-    material_by_name(scene, *box, "wall_material", out.spec.wall_material);
-  }
-  if (d.empty()) out.walls = build_shear_box(out.spec, scene, *box);
-  box->finish();
-  root.finish();
-  if (d.empty()) check_scene(scene, d);
-  if (!d.empty()) throw ConfigError(d);
-  // A reduced run (a shorter shear by --set) keeps the full run's snapshot list: its snapshots
-  // beyond the shear are left out, and said so rather than refused.
-  std::vector<std::string> beyond;
-  for (double at : out.spec.snapshot_at)
-    if (!out.spec.shear_reaches(at)) beyond.push_back(fmt::format("{:g}", at));
-  if (!beyond.empty())
-    out.warnings.push_back(fmt::format("{}: warning: shear_box.record.snapshots_at: {} m {} beyond shear_box.shear_distance, "
-                                       "{:g} m: no snapshot is taken there",
-                                       file.string(), fmt::join(beyond, ", "), beyond.size() == 1 ? "is" : "are",
-                                       out.spec.shear_distance));
-  return out;
 }
 
 void print_warnings(const ShearBoxScene& box) {

@@ -98,7 +98,6 @@ ShearBoxWalls build_shear_box(const ShearBoxSpec& spec, Scene& scene, ConfigTabl
 // Scales every stiffness (dashpots and step to match) so that kn/(sigma L) >= stiffness_number.
 void scale_for_load(ShearBoxSpec& spec, Scene& scene);
 
-// Reads a shear-box configuration file with --set overrides.
-ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
 
 }  // namespace shearbox

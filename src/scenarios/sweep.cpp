@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "output/json_file.hpp"
+#include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/run_pool.hpp"
 #include "scenarios/shear_box_run.hpp"
