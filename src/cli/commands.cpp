@@ -12,9 +12,9 @@
 #include "scenarios/checkpoint.hpp"
 #include "scenarios/ensemble.hpp"
 #include "scenarios/load.hpp"
-#include "scenarios/output_dir.hpp"
 #include "scenarios/scene_run.hpp"
 #include "scenarios/shear_box_run.hpp"
+#include "scenarios/usage_error.hpp"
 #include "scenarios/world_setup.hpp"
 
 #ifndef SHEARBOX_SOURCE_DIR

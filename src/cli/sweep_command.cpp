@@ -9,8 +9,8 @@
 #include "cli/commands.hpp"
 #include "scenarios/ensemble.hpp"
 #include "scenarios/load.hpp"
-#include "scenarios/output_dir.hpp"
 #include "scenarios/sweep.hpp"
+#include "scenarios/usage_error.hpp"
 
 #ifdef SHEARBOX_HAVE_MPI
 #include <mpi.h>

@@ -2,15 +2,10 @@
 // Where a run writes: a new or empty folder, or a non-empty one only with --force, so that no
 // run overwrites results by accident.
 #include <filesystem>
-#include <stdexcept>
+
+#include "scenarios/usage_error.hpp"
 
 namespace shearbox {
-
-// Raised for problems the user can fix from the command line (exit code 2).
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Makes `dir` an empty folder. A non-empty one is emptied only with `force`, and only when all it
 // holds is what shearbox writes (a run's, series' or report's files); a folder that cannot be
