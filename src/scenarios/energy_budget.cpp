@@ -92,13 +92,4 @@ nlohmann::json EnergyBudget::summary(const World& world) const {
   return out;
 }
 
-nlohmann::json solver_summary(const World& world) {
-  const SolverStats& s = world.solver_stats();
-  return {{"sweeps_per_step", s.steps ? double(s.sweeps) / double(s.steps) : 0.0},
-          {"max_sweeps_used", s.max_sweeps_used},
-          {"unconverged_steps", s.unconverged_steps},
-          {"neighbor_rebuilds", world.neighbor_list().rebuilds()},
-          {"neighbor_skin_widest_m", world.neighbor_list().widest_skin()}};
-}
-
 }  // namespace shearbox

@@ -47,7 +47,4 @@ class EnergyBudget {
 
 std::vector<std::string> energy_budget_columns();
 
-// Sweeps per step and convergence of the Gauss-Seidel solve.
-nlohmann::json solver_summary(const World& world);
-
 }  // namespace shearbox

@@ -15,6 +15,7 @@
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/run_guard.hpp"
+#include "scenarios/run_summary.hpp"
 #include "scenarios/world_setup.hpp"
 
 namespace shearbox {
@@ -143,36 +144,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* r
   if (in_interval > 0) record(scene.stages.empty() ? "end" : scene.stages.back().name);
   progress.finish();
 
-  RunResult result;
-  result.out = options.out;
-  result.steps = step;
-  result.wall_time_s = progress.elapsed_s();
-  result.particle_steps_per_second = result.wall_time_s > 0 ? double(step) * double(world.grains().size()) / result.wall_time_s : 0.0;
-  result.rebuild_wall_time_s = world.rebuild_seconds();
-  result.recording_wall_time_s = world.callback_seconds();
-  nlohmann::json summary{
-      {"config", scene.name},
-      {"source", scene.source.string()},
-      {"grains", world.grains().size()},
-      {"walls", [&] {
-         nlohmann::json walls = nlohmann::json::array();
-         for (std::size_t w = 0; w < scene.walls.size(); ++w)
-           walls.push_back({{"name", scene.walls[w].name}, {"index", w}, {"body", scene.wall_body[w]}});
-         return walls;
-       }()},
-      {"dt_s", dt},
-      {"steps", step},
-      {"simulated_time_s", world.time()},
-      {"stability", {{"omega_max_rad_per_s", stability.omega_max}, {"damping_rate_max_per_s", stability.damping_rate_max},
-                     {"dt_limit_s", stability.dt_limit}, {"max_contacts", stability.max_contacts},
-                     {"within_limit", stability.stable}}},
-      {"solver", solver_summary(world)},
-      {"energy_budget", budget.summary(world)},
-      {"wall_time_s", result.wall_time_s},
-      {"neighbor_rebuild_wall_time_s", result.rebuild_wall_time_s},
-      {"recording_wall_time_s", result.recording_wall_time_s},
-      {"particle_steps_per_second", result.particle_steps_per_second},
-  };
+  const RunResult result = finished_run(world, options.out, step, progress.elapsed_s());
+  nlohmann::json summary = run_summary(scene, world, stability, result);
+  summary["energy_budget"] = budget.summary(world);
   write_json_atomically(options.out / "summary.json", summary);
   return result;
 }

@@ -19,6 +19,7 @@
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/run_guard.hpp"
+#include "scenarios/run_summary.hpp"
 #include "scenarios/shear_box_probes.hpp"
 #include "scenarios/snapshot_log.hpp"
 #include "scenarios/world_setup.hpp"
@@ -266,34 +267,18 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
                            {"near_wall", wall_near(burst->second.centroid)}};
   }
 
-  RunResult result;
-  result.out = options.out;
-  result.steps = world.step_count();
-  result.wall_time_s = progress.elapsed_s();
-  result.particle_steps_per_second =
-      result.wall_time_s > 0 ? double(result.steps) * double(world.grains().size()) / result.wall_time_s : 0.0;
-  result.rebuild_wall_time_s = world.rebuild_seconds();
-  result.recording_wall_time_s = world.callback_seconds();
-  nlohmann::json walls = nlohmann::json::array();
-  for (std::size_t w = 0; w < scene.walls.size(); ++w)
-    walls.push_back({{"name", scene.walls[w].name}, {"index", w}, {"body", scene.wall_body[w]}});
+  const RunResult result = finished_run(world, options.out, world.step_count(), progress.elapsed_s());
   const Rect& window = probes.upper_window();
-  nlohmann::json summary{
-      {"config", scene.name},
-      {"source", scene.source.string()},
+  nlohmann::json summary = run_summary(scene, world, stability, result);
+  summary.update({
       {"seed", scene.seed},
-      {"grains", world.grains().size()},
       {"diameter_m", spec.diameter()},
       {"radius_spread", spec.radius_spread},
-      {"dt_s", dt},
-      {"steps", result.steps},
-      {"simulated_time_s", world.time()},
       {"shear_speed_m_per_s", spec.shear_speed},
       {"shear_plane_y_m", spec.shear_plane},
       {"box", {{"width_m", spec.width}, {"height_m", spec.height}, {"shear_plane_y_m", spec.shear_plane},
                {"left_x_m", 0.0}, {"lip_length_m", spec.lip_length}, {"direction", spec.direction > 0 ? "+x" : "-x"}}},
       {"upper_window_m", {{"x0", window.x0}, {"y0", window.y0}, {"x1", window.x1}, {"y1", window.y1}}},
-      {"walls", walls},
       {"critical_failure", critical},
       {"failure_window_mm", spec.failure_window * 1e3},  // the drop's search window, for the report's check of it
       {"lid", lid.summary(scene)},
@@ -301,15 +286,7 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
       {"momentum_balance",
        {{"relative_error", probes.balance_term_sum() > 0 ? probes.balance_residual_sum() / probes.balance_term_sum() : 0.0}}},
       {"energy_budget", probes.budget().summary(world)},
-      {"stability", {{"omega_max_rad_per_s", stability.omega_max}, {"damping_rate_max_per_s", stability.damping_rate_max},
-                     {"dt_limit_s", stability.dt_limit}, {"max_contacts", stability.max_contacts},
-                     {"within_limit", stability.stable}}},
-      {"solver", solver_summary(world)},
-      {"wall_time_s", result.wall_time_s},
-      {"neighbor_rebuild_wall_time_s", result.rebuild_wall_time_s},
-      {"recording_wall_time_s", result.recording_wall_time_s},
-      {"particle_steps_per_second", result.particle_steps_per_second},
-  };
+  });
   write_json_atomically(options.out / "summary.json", summary);
   return result;
 }
