@@ -10,6 +10,7 @@
 
 #include "engine/stability.hpp"
 #include "scenarios/checkpoint.hpp"
+#include "scenarios/stop_signals.hpp"
 #include "scenarios/ensemble.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/scene_run.hpp"

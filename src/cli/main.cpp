@@ -13,6 +13,7 @@
 #include "engine/guards.hpp"
 #include "scene/diagnostics.hpp"
 #include "scenarios/checkpoint.hpp"
+#include "scenarios/stop_signals.hpp"
 #include "scenarios/usage_error.hpp"
 
 int main(int argc, char** argv) {

@@ -2,7 +2,7 @@
 // Checkpoints and restart of a run (docs/checkpoints.md). A run takes a checkpoint at a record
 // boundary (the end of a time-series row, when the interval sums are empty) every
 // `checkpoint_every` steps, and when SIGINT or SIGTERM has arrived, after which it stops with
-// RunInterrupted (exit code 130 or 143). `shearbox resume DIR` continues it from
+// RunInterrupted (scenarios/stop_signals.hpp). `shearbox resume DIR` continues it from
 // DIR/checkpoint.bin and DIR/config.toml; its outputs are bit-identical to an uninterrupted run's.
 #include <cstdint>
 #include <filesystem>
@@ -17,24 +17,6 @@
 #include "scenarios/scene_run.hpp"
 
 namespace shearbox {
-
-// SIGINT and SIGTERM set a flag that the run loops read at their next record boundary.
-void install_stop_signals();
-// Test hook: behave as if SIGTERM arrived once the world has taken `step` steps (0: never).
-void request_stop_at_step(std::uint64_t step);
-// True when the run should checkpoint and stop now (a signal arrived, or the test hook's step).
-bool stop_requested(std::uint64_t world_step);
-int stop_signal();  // the signal that asked, SIGTERM for the test hook
-
-class RunInterrupted : public std::runtime_error {
- public:
-  RunInterrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
-  int exit_code() const { return 128 + signal_; }
-
- private:
-  int signal_;
-};
-[[noreturn]] void throw_interrupted(const std::filesystem::path& out, std::uint64_t step);
 
 // What a checkpoint starts with: which runner, of which configuration.
 struct CheckpointHeader {

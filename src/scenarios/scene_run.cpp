@@ -10,6 +10,7 @@
 #include "output/json_file.hpp"
 #include "engine/world_state.hpp"
 #include "scenarios/checkpoint.hpp"
+#include "scenarios/stop_signals.hpp"
 #include "scene/config_text.hpp"
 #include "scenarios/energy_budget.hpp"
 #include "scenarios/output_dir.hpp"

@@ -13,6 +13,7 @@
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
 #include "scenarios/checkpoint.hpp"
+#include "scenarios/stop_signals.hpp"
 #include "scenarios/failure_tracker.hpp"
 #include "scenarios/lid_servo.hpp"
 #include "scenarios/shear_results.hpp"
