@@ -50,10 +50,7 @@ void LidServo::drive(World& world, bool hold_stress) {
 
 nlohmann::json LidServo::summary(const Scene& scene) const {
   if (!present()) return nullptr;
-  double kn = INFINITY;
-  for (std::size_t a = 0; a < scene.materials.size(); ++a)
-    for (std::size_t b = 0; b < scene.materials.size(); ++b)
-      if (scene.laws.has(a, b) && scene.laws.get(a, b).kn > 0.0) kn = std::min(kn, scene.laws.get(a, b).kn);
+  const double kn = softest_contact(scene);
   return {{"mode", spec_.lid.mode == LidSpec::Mode::stress ? "stress" : "height"},
           {"target_stress_Pa", spec_.lid.normal_stress},
           {"stiffness_scale", spec_.lid.stiffness_scale},

@@ -122,14 +122,19 @@ ShearBoxWalls build_shear_box(const ShearBoxSpec& s, Scene& scene, ConfigTable& 
   return w;
 }
 
+double softest_contact(const Scene& scene) {
+  double kn = INFINITY;
+  for (std::size_t a = 0; a < scene.materials.size(); ++a)
+    for (std::size_t b = 0; b < scene.materials.size(); ++b)
+      if (scene.laws.has(a, b) && scene.laws.get(a, b).kn > 0.0) kn = std::min(kn, scene.laws.get(a, b).kn);
+  return kn;
+}
+
 void scale_for_load(ShearBoxSpec& spec, Scene& scene) {
   // A stress sigma overlaps grains by about sigma L / kn of their diameter (L = 1 m deep): keep
   // kn/(sigma L) >= stiffness_number by one factor on every stiffness, the dashpots by its square
   // root (same damping ratios) and the step by its inverse square root (same omega dt).
-  double kn_min = INFINITY;
-  for (std::size_t a = 0; a < scene.materials.size(); ++a)
-    for (std::size_t b = 0; b < scene.materials.size(); ++b)
-      if (scene.laws.has(a, b) && scene.laws.get(a, b).kn > 0.0) kn_min = std::min(kn_min, scene.laws.get(a, b).kn);
+  const double kn_min = softest_contact(scene);
   const double factor = std::max(1.0, spec.lid.stiffness_number * spec.lid.normal_stress * 1.0 / kn_min);
   spec.lid.stiffness_scale = factor;
   if (factor == 1.0) return;

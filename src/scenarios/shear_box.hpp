@@ -95,6 +95,10 @@ ShearBoxSpec read_shear_box(ConfigTable& table);
 // loading (with a lid) and shear.
 ShearBoxWalls build_shear_box(const ShearBoxSpec& spec, Scene& scene, ConfigTable& table);
 
+// The smallest normal stiffness kn of the scene's contact laws, N/m (infinity without one): the
+// stiffness the lid's stress is measured against.
+double softest_contact(const Scene& scene);
+
 // Scales every stiffness (dashpots and step to match) so that kn/(sigma L) >= stiffness_number.
 void scale_for_load(ShearBoxSpec& spec, Scene& scene);
 

@@ -110,10 +110,15 @@ void ShearBoxProbes::begin_shear(const World& world) {
   shearing_ = true;
   if (walls_.lid != SIZE_MAX) lid_start_y_ = world.walls()[walls_.lid].a.y;
   const double d = spec_.diameter();
+  upper_window_ = {2.0 * d, spec_.shear_plane, spec_.width - 2.0 * d, std::max(spec_.shear_plane, lowest_surface(world) - 2.0 * d)};
+}
+
+double ShearBoxProbes::lowest_surface(const World& world) const {
+  const double d = spec_.diameter();
   double lowest = spec_.height;
   for (const SurfacePoint& p : free_surface(world, 0.0, spec_.width, d))
     if (std::isfinite(p.y) && p.x > 2.0 * d && p.x < spec_.width - 2.0 * d) lowest = std::min(lowest, p.y);
-  upper_window_ = {2.0 * d, spec_.shear_plane, spec_.width - 2.0 * d, std::max(spec_.shear_plane, lowest - 2.0 * d)};
+  return lowest;
 }
 
 // The sums of the pairs, the wall contacts and the grains are taken in the engine's parts (its two
@@ -294,10 +299,8 @@ std::vector<CsvValue> ShearBoxProbes::row(const World& world, const std::string&
     porosity_upper = porosity(g, upper_window_);
     stress = love_weber_stress(world, upper_window_);
     fab = fabric(world, upper_window_);
-    double lowest = spec_.height;
-    for (const SurfacePoint& p : free_surface(world, 0.0, spec_.width, d))
-      if (std::isfinite(p.y) && p.x > 2.0 * d && p.x < spec_.width - 2.0 * d) lowest = std::min(lowest, p.y);
-    const Rect moving{upper_window_.x0, spec_.shear_plane, upper_window_.x1, std::max(spec_.shear_plane + d, lowest - 2.0 * d)};
+    const Rect moving{upper_window_.x0, spec_.shear_plane, upper_window_.x1,
+                      std::max(spec_.shear_plane + d, lowest_surface(world) - 2.0 * d)};
     porosity_moving = porosity(g, moving);
   }
   double zone_width = 0.0;

@@ -68,6 +68,9 @@ class ShearBoxProbes {
     double momentum_start = 0.0;
   };
   double upper_momentum(const World& world) const;
+  // The lowest point of the free surface more than 2 diameters from the side walls (the box's
+  // height when none is found): the top of the windows that must hold only grains.
+  double lowest_surface(const World& world) const;
   void sample_fast_grains(const World& world);
   double inertial_number(const World& world, double& zone_width) const;
 
