@@ -41,9 +41,10 @@ function(shearbox_warnings target)
   endif()
 endfunction()
 
-# One library per layer of DESIGN.md section 5; each folder of src/ is one layer.
+# One library per layer of DESIGN.md section 5; each folder of src/ is one layer (with its
+# subfolders: scenarios/shear_box/ is the shear-box scenario).
 function(shearbox_layer name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   if(sources)
     add_library(shearbox_${name} STATIC ${sources})
     target_include_directories(shearbox_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)

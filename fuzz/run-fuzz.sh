@@ -12,7 +12,7 @@ mkdir -p "$build/objects" "$build/corpus"
 # What `shearbox check` reads with: the scene layer, the engine under it, the two loaders and the
 # stability check.
 sources=("$src"/src/engine/*.cpp "$src"/src/scene/*.cpp "$src"/src/scenarios/load.cpp
-         "$src"/src/scenarios/shear_box.cpp "$src"/src/scenarios/world_setup.cpp "$src"/fuzz/scene_parser_fuzz.cpp)
+         "$src"/src/scenarios/shear_box/shear_box.cpp "$src"/src/scenarios/world_setup.cpp "$src"/fuzz/scene_parser_fuzz.cpp)
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -ffp-contract=off -fopenmp -I"$src/src"
        $(pkg-config --cflags tomlplusplus fmt) -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 objects=()

@@ -20,7 +20,7 @@
 #include <toml++/toml.h>
 
 #include "scenarios/load.hpp"
-#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
 #include "scenarios/world_setup.hpp"
 #include "scene/diagnostics.hpp"
 

@@ -67,7 +67,7 @@ def _write_series(path, header, rows):
 
 
 def _shear_results(d, tau, lid_m, sigma_plane, inertial, columns):
-    """docs/outputs.md's rule (as src/scenarios/shear_results.cpp applies it), written
+    """docs/outputs.md's rule (as src/scenarios/shear_box/shear_results.cpp applies it), written
     independently of the package: peak = largest mean over the 0.1 mm bins (its rows' mean
     displacements), residual and sigma = means over the last quarter of the shear."""
     bins = np.ceil(d / 0.1 - 1e-9).astype(int)       # (0, 0.1], (0.1, 0.2], ...

@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
-#include "scenarios/ensemble.hpp"
+#include "scenarios/shear_box/ensemble.hpp"
 #include "scenarios/load.hpp"
-#include "scenarios/sweep.hpp"
+#include "scenarios/shear_box/sweep.hpp"
 #include "scenarios/usage_error.hpp"
 
 #ifdef SHEARBOX_HAVE_MPI

@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "scenarios/load.hpp"
-#include "scenarios/shear_box.hpp"
-#include "scenarios/shear_box_run.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
+#include "scenarios/shear_box/shear_box_run.hpp"
 
 namespace shearbox {
 void put_header(ByteWriter& out, const CheckpointHeader& h) {

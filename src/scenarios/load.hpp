@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
 #include "scene/scene.hpp"
 
 namespace shearbox {

@@ -1,7 +1,7 @@
 // The failure tracker's kept states: the dense set around the winning peak must hold, for each of
 // its displacements, the state the run had there, and only the states it keeps are captured
-// (scenarios/failure_tracker.hpp).
-#include "scenarios/failure_tracker.hpp"
+// (scenarios/shear_box/failure_tracker.hpp).
+#include "scenarios/shear_box/failure_tracker.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/load.hpp"
-#include "scenarios/shear_box_run.hpp"
+#include "scenarios/shear_box/shear_box_run.hpp"
 #include "scratch_files.hpp"
 
 namespace shearbox::test {

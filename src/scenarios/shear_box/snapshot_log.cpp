@@ -1,9 +1,9 @@
-#include "scenarios/snapshot_log.hpp"
+#include "scenarios/shear_box/snapshot_log.hpp"
 
 #include <cstdint>
 #include <utility>
 
-#include "scenarios/shear_box_probes.hpp"
+#include "scenarios/shear_box/shear_box_probes.hpp"
 
 namespace shearbox {
 

@@ -1,4 +1,4 @@
-#include "scenarios/shear_box_probes.hpp"
+#include "scenarios/shear_box/shear_box_probes.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "scenarios/ensemble.hpp"
+#include "scenarios/shear_box/ensemble.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -18,7 +18,7 @@
 #include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/run_pool.hpp"
-#include "scenarios/shear_box_run.hpp"
+#include "scenarios/shear_box/shear_box_run.hpp"
 
 namespace shearbox {
 

@@ -12,7 +12,7 @@
 #include "measure/window.hpp"
 #include "output/csv_writer.hpp"
 #include "scenarios/energy_budget.hpp"
-#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
 
 namespace shearbox {
 

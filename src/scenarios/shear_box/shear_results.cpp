@@ -1,4 +1,4 @@
-#include "scenarios/shear_results.hpp"
+#include "scenarios/shear_box/shear_results.hpp"
 
 #include <algorithm>
 #include <cmath>

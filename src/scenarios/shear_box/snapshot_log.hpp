@@ -13,7 +13,7 @@
 #include "output/pvd_collection.hpp"
 #include "output/snapshot_state.hpp"
 #include "output/snapshot_writer.hpp"
-#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
 
 namespace shearbox {
 

@@ -1,4 +1,4 @@
-#include "scenarios/shear_box_run.hpp"
+#include "scenarios/shear_box/shear_box_run.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,15 +14,15 @@
 #include "output/json_file.hpp"
 #include "scenarios/checkpoint.hpp"
 #include "scenarios/stop_signals.hpp"
-#include "scenarios/failure_tracker.hpp"
-#include "scenarios/lid_servo.hpp"
-#include "scenarios/shear_results.hpp"
+#include "scenarios/shear_box/failure_tracker.hpp"
+#include "scenarios/shear_box/lid_servo.hpp"
+#include "scenarios/shear_box/shear_results.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/run_guard.hpp"
 #include "scenarios/run_summary.hpp"
-#include "scenarios/shear_box_probes.hpp"
-#include "scenarios/snapshot_log.hpp"
+#include "scenarios/shear_box/shear_box_probes.hpp"
+#include "scenarios/shear_box/snapshot_log.hpp"
 #include "scenarios/world_setup.hpp"
 
 namespace shearbox {

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "scenarios/shear_box_probes.hpp"
+#include "scenarios/shear_box/shear_box_probes.hpp"
 
 namespace shearbox {
 

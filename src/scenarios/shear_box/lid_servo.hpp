@@ -6,7 +6,7 @@
 
 #include "engine/byte_stream.hpp"
 #include "engine/world.hpp"
-#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
 
 namespace shearbox {
 

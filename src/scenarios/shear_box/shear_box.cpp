@@ -1,4 +1,4 @@
-#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
 
 #include <algorithm>
 #include <cmath>

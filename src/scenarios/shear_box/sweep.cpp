@@ -1,4 +1,4 @@
-#include "scenarios/sweep.hpp"
+#include "scenarios/shear_box/sweep.hpp"
 
 #include <cstdio>
 #include <mutex>
@@ -12,7 +12,7 @@
 #include "scenarios/load.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/run_pool.hpp"
-#include "scenarios/shear_box_run.hpp"
+#include "scenarios/shear_box/shear_box_run.hpp"
 
 namespace shearbox {
 

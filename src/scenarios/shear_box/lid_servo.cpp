@@ -1,4 +1,4 @@
-#include "scenarios/lid_servo.hpp"
+#include "scenarios/shear_box/lid_servo.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "scenarios/failure_tracker.hpp"
+#include "scenarios/shear_box/failure_tracker.hpp"
 
 #include <cmath>
 #include <utility>

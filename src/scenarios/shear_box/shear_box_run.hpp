@@ -3,7 +3,7 @@
 // lower box; every measurement, snapshot and the summary into one results folder
 // (docs/outputs.md).
 #include "scenarios/scene_run.hpp"
-#include "scenarios/shear_box.hpp"
+#include "scenarios/shear_box/shear_box.hpp"
 
 namespace shearbox {
 
