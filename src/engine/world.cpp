@@ -597,7 +597,7 @@ double World::drop_duplicate_wall_ends(std::size_t from, std::size_t m) {
                                    ? (b < a && length(closest_on_segment(p, wb.a, wb.b).point - qa) < tol)
                                    : closest_on_segment(qa, wb.a, wb.b).distance2 < tol * tol;
           if (covered) {
-            lost += 0.5 * laws_.at(s.law[a]).ks * s.xi[a] * s.xi[a];
+            lost += opening_loss(laws_.at(s.law[a]), s.xi[a]);
             s.clear(a);
             break;
           }
@@ -943,20 +943,23 @@ void World::drift(int region) {
       kernels().drift_grains(grains_.pos.data(), grains_.angle.data(), grains_.vel.data(), ref, begin, end, settings_.dt);
 }
 
+namespace {
+// One energy summed block by block (blocked_reduce: the same bits on one thread or two).
+struct EnergySum {
+  double e = 0.0;
+  EnergySum& operator+=(const EnergySum& o) {
+    e += o.e;
+    return *this;
+  }
+};
+}  // namespace
+
 double World::kinetic_energy() const {
-  struct Sum {
-    double e = 0.0;
-    Sum& operator+=(const Sum& o) { e += o.e; return *this; }
-  };
-  return blocked_reduce<Sum>(grains_.size(), [&](Sum& s, std::size_t i) { s.e += grains_.kinetic_energy(i); }).e;
+  return blocked_reduce<EnergySum>(grains_.size(), [&](EnergySum& s, std::size_t i) { s.e += grains_.kinetic_energy(i); }).e;
 }
 
 double World::elastic_energy() const {
-  struct Sum {
-    double e = 0.0;
-    Sum& operator+=(const Sum& o) { e += o.e; return *this; }
-  };
-  const double pairs = blocked_reduce<Sum>(pairs_.size(), [&](Sum& s, std::size_t k) {
+  const double pairs = blocked_reduce<EnergySum>(pairs_.size(), [&](EnergySum& s, std::size_t k) {
     const std::uint32_t i = pairs_.first[k], j = pairs_.second[k];
     const ContactLaw& law = laws_.get(grains_.material[i], grains_.material[j]);
     const double dx = grains_.pos[j].x - grains_.pos[i].x, dy = grains_.pos[j].y - grains_.pos[i].y;
@@ -979,12 +982,8 @@ double World::elastic_energy() const {
 }
 
 double World::potential_energy() const {
-  struct Sum {
-    double e = 0.0;
-    Sum& operator+=(const Sum& o) { e += o.e; return *this; }
-  };
   const Vec2 g = settings_.gravity;
-  return blocked_reduce<Sum>(grains_.size(), [&](Sum& s, std::size_t i) {
+  return blocked_reduce<EnergySum>(grains_.size(), [&](EnergySum& s, std::size_t i) {
     s.e -= (g.x * grains_.pos[i].x + g.y * grains_.pos[i].y) / grains_.inverse[i].mass;
   }).e;
 }
