@@ -44,6 +44,38 @@ void assign_layers(World& world, double thickness, std::vector<std::int32_t>& by
   }
 }
 
+// summary.json's critical_failure (docs/outputs.md): null when the shear found none.
+nlohmann::json critical_failure_summary(const FailureTracker& failure,
+                                        const std::vector<std::pair<double, ShearBoxProbes::FastGrains>>& fast_rows,
+                                        const ShearBoxSpec& spec) {
+  if (!failure.found()) return nullptr;
+  const double f = failure.displacement(), trough = failure.trough_displacement();
+  // Where it starts: the fast grains' centroid in the first row after the peak. Where it is
+  // fastest: the row of the drop, (f, trough], whose fast grains went fastest (the burst; the
+  // grains run inwards from where it started, and the peak row itself is still quiet).
+  const auto start = std::find_if(fast_rows.begin(), fast_rows.end(), [&](const auto& row) { return row.first > f; });
+  auto burst = start;
+  for (auto it = start; it != fast_rows.end() && it->first <= trough; ++it)
+    if (it->second.p95 > burst->second.p95) burst = it;
+  const double near = 10.0 * spec.diameter();
+  auto wall_near = [&](Vec2 p) { return p.x < near ? "left" : p.x > spec.width - near ? "right" : "neither"; };
+  const Vec2 where = start != fast_rows.end() ? start->second.centroid : Vec2{};
+  nlohmann::json critical = {{"shear_displacement_mm", f * 1e3},
+                             {"drop_N_per_m", failure.best().drop},
+                             {"drop_fraction", failure.best().drop_fraction},
+                             {"trough_shear_displacement_mm", trough * 1e3},
+                             {"x_m", where.x},
+                             {"y_m", where.y},
+                             {"near_wall", wall_near(where)}};
+  if (burst != fast_rows.end())
+    critical["burst"] = {{"shear_displacement_mm", burst->first * 1e3},
+                         {"speed_p95_m_per_s", burst->second.p95},
+                         {"x_m", burst->second.centroid.x},
+                         {"y_m", burst->second.centroid.y},
+                         {"near_wall", wall_near(burst->second.centroid)}};
+  return critical;
+}
+
 }  // namespace
 
 RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, ByteReader* resume) {
@@ -238,35 +270,10 @@ RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, Byt
   progress.finish();
   probes.budget().end_stage(world);
 
-  // The critical failure and the dense snapshots around it.
-  nlohmann::json critical = nullptr;
-  if (failure.found()) {
+  // The dense snapshots around the critical failure.
+  if (failure.found())
     for (const auto& [d, state] : failure.dense_states()) snapshots.write(state, d, "failure");
-    const double f = failure.displacement(), trough = failure.trough_displacement();
-    // Where it starts: the fast grains' centroid in the first row after the peak. Where it is
-    // fastest: the row of the drop, (f, trough], whose fast grains went fastest (the burst; the
-    // grains run inwards from where it started, and the peak row itself is still quiet).
-    const auto start = std::find_if(fast_rows.begin(), fast_rows.end(), [&](const auto& row) { return row.first > f; });
-    auto burst = start;
-    for (auto it = start; it != fast_rows.end() && it->first <= trough; ++it)
-      if (it->second.p95 > burst->second.p95) burst = it;
-    const double near = 10.0 * spec.diameter();
-    auto wall_near = [&](Vec2 p) { return p.x < near ? "left" : p.x > spec.width - near ? "right" : "neither"; };
-    const Vec2 where = start != fast_rows.end() ? start->second.centroid : Vec2{};
-    critical = {{"shear_displacement_mm", f * 1e3},
-                {"drop_N_per_m", failure.best().drop},
-                {"drop_fraction", failure.best().drop_fraction},
-                {"trough_shear_displacement_mm", trough * 1e3},
-                {"x_m", where.x},
-                {"y_m", where.y},
-                {"near_wall", wall_near(where)}};
-    if (burst != fast_rows.end())
-      critical["burst"] = {{"shear_displacement_mm", burst->first * 1e3},
-                           {"speed_p95_m_per_s", burst->second.p95},
-                           {"x_m", burst->second.centroid.x},
-                           {"y_m", burst->second.centroid.y},
-                           {"near_wall", wall_near(burst->second.centroid)}};
-  }
+  const nlohmann::json critical = critical_failure_summary(failure, fast_rows, spec);
 
   const RunResult result = finished_run(world, options.out, world.step_count(), progress.elapsed_s());
   const Rect& window = probes.upper_window();
