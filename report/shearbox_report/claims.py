@@ -9,23 +9,6 @@ import numpy as np
 
 from . import snapshots, stats
 
-CLAIMS = {
-    1: "Free surface: after 4 mm the surface has dropped at the left wall and risen at the right "
-       "wall, each by at least one grain radius against 0 mm.",
-    2: "Convective flow: the upper bed's vertical displacement over each 1 mm of shear, fitted as "
-       "dy = a + b x, has b > 0 every time (right side rises, left side sinks).",
-    3: "Failure near both side walls: at least two thirds of the velocity bursts have their fastest "
-       "grains within 10 diameters of a side wall, and each wall has at least one.",
-    4: "Critical failure: before f the upper-box contact-force sum rises and the lower-box sum "
-       "falls, and the drop at f is at least 10 %.",
-    5: "Loss of interlocking before the failure: over [f - 0.87 mm, f] the upper contact count "
-       "falls, the upper porosity rises and the upper contact-force sum rises, each beyond 2 "
-       "AR(1)-corrected standard errors.",
-    6: "Shear force follows the upper-box contact-force sum: Pearson r > 0.7, and r > 0.3 with "
-       "the linear trends removed.",
-    7: "After the failure grains pass from the upper into the lower box: the net downward "
-       "crossing rate over (f, f + 0.5 mm] exceeds that over (f - 0.5 mm, f].",
-}
 
 SURFACE_COLUMNS = 3            # claim 1: columns averaged at each wall
 WALL_MARGIN_DIAMETERS = 2      # claim 2: grains kept this far from the side walls
@@ -48,6 +31,27 @@ RINGING_MM, RINGING_RATIO = 0.4, 2.0  # claim 4's note: the first 0.4 mm's kinet
 # Claim 7's rates are counts over spans that sum the rows' displacements, so two windows of 0.5 mm
 # each come out a few 1e-12 mm apart: equal counts must not make one rate "exceed" the other.
 RATE_TOLERANCE = 1e-9          # relative
+
+# The claims as the report states them, with the thresholds the tests apply.
+CLAIMS = {
+    1: "Free surface: after 4 mm the surface has dropped at the left wall and risen at the right "
+       "wall, each by at least one grain radius against 0 mm.",
+    2: "Convective flow: the upper bed's vertical displacement over each %g mm of shear, fitted as "
+       "dy = a + b x, has b > 0 every time (right side rises, left side sinks)." % FIT_STEP_MM,
+    3: "Failure near both side walls: at least %.3g %% of the velocity bursts have their fastest "
+       "grains within %g diameters of a side wall, and each wall has at least one."
+       % (100 * NEAR_WALL_FRACTION, NEAR_WALL_DIAMETERS),
+    4: "Critical failure: before f the upper-box contact-force sum rises and the lower-box sum "
+       "falls, and the drop at f is at least %g %%." % (100 * DROP_FRACTION),
+    5: "Loss of interlocking before the failure: over [f - %g mm, f] the upper contact count "
+       "falls, the upper porosity rises and the upper contact-force sum rises, each beyond %g "
+       "AR(1)-corrected standard errors." % (INTERLOCK_WINDOW_MM, SIGNIFICANCE),
+    6: "Shear force follows the upper-box contact-force sum: Pearson r > %g, and r > %g with "
+       "the linear trends removed." % (R_RAW, R_DETRENDED),
+    7: "After the failure grains pass from the upper into the lower box: the net downward "
+       "crossing rate over (f, f + %g mm] exceeds that over (f - %g mm, f]."
+       % (CROSSING_WINDOW_MM, CROSSING_WINDOW_MM),
+}
 
 
 def result(claim_id, measured, threshold, holds, note=""):
@@ -182,7 +186,7 @@ def burst_test(d, p95, cx, left_x, right_x, diameter):
                 "near_left": left, "near_right": right, "near_wall_fraction": fraction,
                 "burst_list": bursts}
     threshold = {"burst": "p95 > %g x median" % BURST_FACTOR,
-                 "near_wall_m": near, "near_wall_fraction": ">= 2/3",
+                 "near_wall_m": near, "near_wall_fraction": ">= %.4g" % NEAR_WALL_FRACTION,
                  "near_left": ">= 1", "near_right": ">= 1"}
     holds = n > 0 and fraction >= NEAR_WALL_FRACTION - 1e-12 and left >= 1 and right >= 1
     return measured, threshold, holds
@@ -340,8 +344,9 @@ def interlocking_test(d, contacts, porosity, upper, f):
                           "rho": fit["rho"], "n": fit["n"], "n_eff": fit["n_eff"],
                           "right_sign": bool(np.sign(fit["slope"]) == signs[name]),
                           "significant": verdicts[name]}
-    threshold = {"contacts_upper": "slope < 0, |t| >= 2", "porosity_upper": "slope > 0, |t| >= 2",
-                 "contact_force_sum_upper": "slope > 0, |t| >= 2",
+    t = "|t| >= %g" % SIGNIFICANCE
+    threshold = {"contacts_upper": "slope < 0, " + t, "porosity_upper": "slope > 0, " + t,
+                 "contact_force_sum_upper": "slope > 0, " + t,
                  "se": "AR(1): n_eff = n (1 - rho) / (1 + rho)"}
     return measured, threshold, all(verdicts.values())
 

@@ -111,7 +111,7 @@ def claim_over_seeds(per_run, claim_id):
 
 def slope_signs_over_seeds(per_run):
     """Claim 5 over an ensemble (DESIGN.md: "the slopes' signs across seeds"): per quantity, in
-    how many seeds its slope over [f - 0.87, f] has the claimed sign."""
+    how many seeds its slope over [f - INTERLOCK_WINDOW_MM, f] has the claimed sign."""
     counts = {}
     for name in ("contacts_upper", "porosity_upper", "contact_force_sum_upper"):
         signs = [run_claims[4]["measured"].get(name, {}).get("right_sign", False)

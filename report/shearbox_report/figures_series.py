@@ -56,7 +56,7 @@ def fig7(sets):
 
 def fig8(sets):
     """The upper-box sum beside its contact count and its porosity (fixed window), with the
-    claim-5 window [f - 0.87 mm, f] shaded."""
+    claim-5 window [f - INTERLOCK_WINDOW_MM, f] shaded."""
     fig, axes = style.new_figure(9, 7, 2, 1, sharex=True)
     for row, (column, colour, name) in enumerate((
             ("contacts_upper", style.COLOURS["contacts"], "upper-box contacts"),
@@ -84,7 +84,7 @@ def fig8(sets):
         twin.legend(handles=[h for h in handles if h is not None], loc="upper left", framealpha=0.9)
     axes[1, 0].set_xlabel(style.DISPLACEMENT_LABEL)
     axes[0, 0].set_title("Fig. 8: sum of contact forces and interlocking in the upper box "
-                         "(shaded: [f - 0.87 mm, f])")
+                         "(shaded: [f - %g mm, f])" % claims.INTERLOCK_WINDOW_MM)
     return fig
 
 

@@ -7,7 +7,7 @@ import traceback
 
 import numpy as np
 
-from . import ensemble, figures_bed, figures_series, figures_sweep, html, style
+from . import claims, ensemble, figures_bed, figures_series, figures_sweep, html, style
 
 # name, title, caption, function, whether it takes all run sets (else the main set's first run)
 FIGURES = [
@@ -16,8 +16,11 @@ FIGURES = [
      "grains coloured by their horizontal layer at the start of shear, so the bands show the "
      "deformation.", figures_bed.fig3, False),
     ("fig4", "Fig. 4: velocity distribution",
-     "Grain velocity vectors at the snapshot nearest the critical failure f, over the whole bed "
-     "(red circle: the failure's place in summary.json) and close to it.", figures_bed.fig4, False),
+     "Grain velocity vectors, coloured by speed, at the fastest moment of the failure: of the "
+     "snapshots in the drop after the critical failure f, the one whose upper-box grains have the "
+     "largest 95th-percentile speed (f itself is the peak before the drop, when the bed is still "
+     "quiet). The whole bed with the centroid of the upper box's fastest 5 % circled, and a close-up "
+     "around it.", figures_bed.fig4, False),
     ("fig5", "Fig. 5: contact force distribution",
      "Contact forces just before the critical failure as lines between the centres of touching "
      "grains, width proportional to |F|.", figures_bed.fig5, False),
@@ -29,13 +32,14 @@ FIGURES = [
      figures_series.fig7, True),
     ("fig8", "Fig. 8: sum of contact forces and interlocking in the upper box",
      "Upper-box contact-force sum beside its contact count and porosity (window fixed at the "
-     "start of shear); shaded the window [f - 0.87 mm, f] of claim 5.", figures_series.fig8, True),
+     "start of shear); shaded the window [f - %g mm, f] of claim 5." % claims.INTERLOCK_WINDOW_MM,
+     figures_series.fig8, True),
     ("fig9", "Fig. 9: sum of contact forces in the upper box and shear force",
-     "Upper-box sum (left axis) with the shear force on the upper box's right wall, the "
+     "Upper-box sum (left axis) with the shear force on the upper box's leading wall, the "
      "Love-Weber estimate sigma_xx times the upper bed's height and the force carried across "
      "the shear plane (right axis).", figures_series.fig9, True),
     ("stress", "Shear stress three ways",
-     "The paper's wall force (normal force on the upper box's right wall), the total horizontal "
+     "The paper's wall force (normal force on the upper box's leading wall), the total horizontal "
      "force of the grains on the upper box and the force carried across the shear plane by the "
      "contacts that cross it, each over the box width, with the Love-Weber sigma_xy of the upper "
      "window: how they differ is the paper's open question. A run without the *_Pa columns has "

@@ -75,11 +75,10 @@ def fit_section(doc):
         "with n - 2 degrees of freedom. Dry, cohesionless disks should give a c whose interval "
         "contains 0. The intervals measure these runs' scatter about their line, not the spread "
         "between realisations: with one seed a stress a second seed can fall well outside them "
-        "(a full-size series of session 27: phi at the peak 29.6 deg [28.4, 30.8] with seed 1, "
-        "24.1 deg with seed 2); give --seeds 2 or more for an interval that includes it. The "
-        "peak is the largest mean over a 0.1 mm bin: in a bed that slips in bursts it is the "
-        "largest of its stress's fluctuations (1.3 to 1.4 times the plateau's mean there), not "
-        "a peak followed by softening.</p>" % esc(", ".join(doc["stress_measure"])))
+        "(docs/report.md gives a measured case); give --seeds 2 or more for an interval that "
+        "includes it. The peak is the largest mean over a 0.1 mm bin: in a bed that slips in "
+        "bursts it is the largest of its stress's fluctuations, not a peak followed by "
+        "softening.</p>" % esc(", ".join(doc["stress_measure"])))
     rows = fit_rows(doc["peak"], "peak") + fit_rows(doc["residual"], "residual")
     if doc["sigma_key"]["peak"] == "normal_stress_plane_Pa":
         rows += fit_rows(doc.get("peak_sigma_at_peak"),
