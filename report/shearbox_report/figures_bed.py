@@ -8,7 +8,6 @@ from matplotlib.collections import EllipseCollection, LineCollection
 from . import claims, snapshots, style
 
 MM = 1e3  # the figures are in mm, the files in m
-LIP_MM = 10.0
 
 
 def draw_disks(ax, grains, colours, alpha=1.0):
@@ -22,16 +21,19 @@ def draw_disks(ax, grains, colours, alpha=1.0):
 
 
 def draw_box(ax, geometry, shear_mm):
-    """The box's walls with the lower box moved by shear_mm: upper box fixed, lips at the plane."""
+    """The box's walls with the lower box moved by shear_mm: upper box fixed, lips at the plane.
+    The upper box's lip leads the shear and the lower box's trails it (mirrored for -x)."""
     g = geometry
     left, right = g.left_x_m * MM, g.right_x_m * MM
     plane, top = g.shear_plane_y_m * MM, g.height_m * MM
-    s = shear_mm
+    s, lip = g.direction * shear_mm, g.lip_length_m * MM
+    lead, trail = (right, left) if g.direction > 0 else (left, right)
+    out = g.direction * lip  # outward from the leading wall
     lines = [
         [(left, plane), (left, top)], [(right, plane), (right, top)],             # upper box
-        [(right, plane), (right + LIP_MM, plane)],                                # its lip
+        [(lead, plane), (lead + out, plane)],                                     # its lip
         [(left + s, plane), (left + s, 0), (right + s, 0), (right + s, plane)],   # lower box
-        [(left + s, plane), (left + s - LIP_MM, plane)],                          # its lip
+        [(trail + s, plane), (trail + s - out, plane)],                           # its lip
     ]
     ax.add_collection(LineCollection(lines, colors=style.WALL_COLOUR, linewidths=1.2))
 
@@ -39,7 +41,7 @@ def draw_box(ax, geometry, shear_mm):
 def frame(ax, geometry, top_mm=None, title=""):
     g = geometry
     ax.set_aspect("equal")
-    ax.set_xlim(g.left_x_m * MM - LIP_MM - 1, g.right_x_m * MM + LIP_MM + 5)
+    ax.set_xlim(g.left_x_m * MM - g.lip_length_m * MM - 1, g.right_x_m * MM + g.lip_length_m * MM + 5)
     ax.set_ylim(-1, (top_mm if top_mm is not None else g.height_m * MM) + 1)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
@@ -50,7 +52,7 @@ def frame(ax, geometry, top_mm=None, title=""):
 def bed_figure(geometry, top_mm, cols=1, width_in=12.0):
     """A figure of `cols` bed panels side by side, as tall as the panels' aspect needs (equal
     axes would otherwise leave bands of white above and below)."""
-    span_x = geometry.width_m * MM + 2 * LIP_MM + 6
+    span_x = geometry.width_m * MM + 2 * geometry.lip_length_m * MM + 6
     panel = width_in / cols
     height = max(3.0, panel * (top_mm + 2) / span_x + 1.3)
     return style.new_figure(width_in, height, 1, cols)

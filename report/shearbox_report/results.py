@@ -14,6 +14,7 @@ DEFAULTS = {
     "width_m": 0.060,
     "height_m": 0.120,
     "left_x_m": 0.0,
+    "lip_length_m": 0.010,
 }
 
 
@@ -83,6 +84,11 @@ class Geometry:
         self.height_m = self._get(summary, "height_m", [("box", "height_m"), ("box_height_m",)])
         self.left_x_m = self._get(summary, "left_x_m", [
             ("box", "left_x_m"), ("box", "x_left_m"), ("box", "x0_m")])
+        self.lip_length_m = self._get(summary, "lip_length_m", [("box", "lip_length_m")])
+        box = summary.get("box") if isinstance(summary.get("box"), dict) else {}
+        # +1: the lower box moves +x (the paper's), -1: -x, the lips mirrored.
+        self.direction = -1 if box.get("direction") == "-x" else 1
+        self.source["direction"] = "box.direction" if "direction" in box else "default"
 
     def _get(self, summary, name, paths):
         value, path = _lookup(summary, paths)
@@ -94,7 +100,8 @@ class Geometry:
 
     @property
     def right_x_m(self):
-        """The upper box's right wall (the one that measures the shear force)."""
+        """The upper box's right wall (the leading one, which measures the paper's shear force,
+        when the lower box moves +x)."""
         return self.left_x_m + self.width_m
 
     @property

@@ -65,3 +65,28 @@ class FailureFigures(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class BoxDrawing(unittest.TestCase):
+    """The box as summary.json gives it: its lips' length, and mirrored for a shear towards -x."""
+
+    def segments(self, box, shear_mm):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots()
+        summary = {"box": dict(width_m=0.06, height_m=0.12, shear_plane_y_m=0.024, left_x_m=0.0, **box)}
+        figures_bed.draw_box(ax, results.Geometry(summary), shear_mm)
+        lines = [np.asarray(s).round(9).tolist() for s in ax.collections[0].get_segments()]
+        plt.close(fig)
+        return lines
+
+    def test_lips_lead_and_trail_the_shear(self):
+        plus = self.segments({"lip_length_m": 0.005, "direction": "+x"}, 2.0)
+        self.assertIn([[60.0, 24.0], [65.0, 24.0]], plus)            # upper lip, leading at the right
+        self.assertIn([[2.0, 24.0], [-3.0, 24.0]], plus)             # lower lip, trailing, moved +2 mm
+        self.assertIn([[2.0, 24.0], [2.0, 0.0], [62.0, 0.0], [62.0, 24.0]], plus)
+        minus = self.segments({"lip_length_m": 0.005, "direction": "-x"}, 2.0)
+        self.assertIn([[0.0, 24.0], [-5.0, 24.0]], minus)            # upper lip, leading at the left
+        self.assertIn([[58.0, 24.0], [63.0, 24.0]], minus)           # lower lip, trailing, moved -2 mm
+        self.assertIn([[-2.0, 24.0], [-2.0, 0.0], [58.0, 0.0], [58.0, 24.0]], minus)
