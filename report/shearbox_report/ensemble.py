@@ -96,6 +96,11 @@ class RunSet:
     def failures_mm(self):
         return [claims.failure_mm(run) for run in self.runs]
 
+    def mean_failure_mm(self):
+        """f of the set: its one run's, or over an ensemble the mean of its seeds' (nan if none)."""
+        fs = np.array([f for f in self.failures_mm() if f is not None and np.isfinite(f)], dtype=float)
+        return float(fs.mean()) if len(fs) else float("nan")
+
     def claims(self):
         """Per run, the seven claim results (cached: the figures and the tables both need them)."""
         if self._claims is None:

@@ -24,7 +24,7 @@ def mark_failure(ax, runset, ls):
     fs = np.array([f for f in runset.failures_mm() if f is not None and np.isfinite(f)])
     if not len(fs):
         return
-    ax.axvline(fs.mean(), color="#888888", ls=ls, lw=0.9)
+    ax.axvline(runset.mean_failure_mm(), color="#888888", ls=ls, lw=0.9)
     if len(fs) > 1:
         ax.axvspan(fs.min(), fs.max(), color="#888888", alpha=0.1, lw=0)
 
@@ -75,8 +75,9 @@ def fig8(sets):
                 handles.append(plot_band(twin, rs.column_band("porosity_upper_moving"), "#82e0aa",
                                          ls, "upper-box porosity (moving window)"))
             mark_failure(ax, rs, ls)
-        f = claims.failure_mm(sets[0].first)
-        ax.axvspan(max(f - claims.INTERLOCK_WINDOW_MM, 0), f, color="#f5b041", alpha=0.15, lw=0)
+        f = sets[0].mean_failure_mm()  # the f line's (mark_failure)
+        if np.isfinite(f):
+            ax.axvspan(max(f - claims.INTERLOCK_WINDOW_MM, 0), f, color="#f5b041", alpha=0.15, lw=0)
         ax.set_ylabel("upper sum of contact forces (N/m)", color=style.COLOURS["upper"])
         twin.set_ylabel(name + (" (-)" if "porosity" in column else " (count)"), color=colour)
         twin.grid(False)

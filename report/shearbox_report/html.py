@@ -166,11 +166,13 @@ def claims_section(runset, compare_sets, combined):
                 cell += '<div class="numbers">%s</div>' % lines_of(_short(c["measured"]))
             row.append(cell)
         rows.append(row)
+    if runset.is_ensemble:
+        f_text = ("f = %s mm, the mean over the seeds; each seed's claims use its own f. A claim's "
+                  "verdict is 'holds' in a majority of seeds." % number(runset.mean_failure_mm()))
+    else:
+        f_text = "f = %s mm." % number(claim_tests.failure_mm(runset.first))
     intro = ("<p>Each claim of the paper is decided by the test DESIGN.md section 4 writes for it "
-             "(docs/report.md says how each is implemented). f = %s mm.%s</p>"
-             % (number(claim_tests.failure_mm(runset.first)),
-                " With an ensemble, a claim's verdict is 'holds' in a majority of seeds."
-                if runset.is_ensemble else ""))
+             "(docs/report.md says how each is implemented). %s</p>" % f_text)
     return "<h2>The paper's claims</h2>\n" + intro + table(rows, header)
 
 
