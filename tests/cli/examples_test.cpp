@@ -49,6 +49,25 @@ TEST(Examples, SettlingBedRestsOnItsWalls) {
   EXPECT_NEAR(carried, weight, 0.01 * weight);
 }
 
+// The README's scene, as a reader copies it: it runs, and its walls carry the bed's weight.
+TEST(Examples, ReadmeSceneRunsAndRestsOnItsWalls) {
+  ScratchDir dir;
+  const std::string readme = read_text(std::string(SHEARBOX_SOURCE_DIR) + "/README.md");
+  const std::size_t section = readme.find("## Scenes by example");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t begin = readme.find("```toml\n", section) + 8, end = readme.find("```", begin);
+  ASSERT_NE(end, std::string::npos);
+  write_text(dir / "readme.toml", readme.substr(begin, end - begin));
+  const ProgramResult r = run_program({"run", "readme.toml", "--out", "out", "--quiet"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CsvTable t((dir / "out/walls.csv").string());
+  const std::size_t last = t.rows - 1;
+  double carried = 0.0;
+  for (const char* wall : {"floor_fy_N_per_m", "left_fy_N_per_m", "right_fy_N_per_m"}) carried -= std::stod(t.text.at(wall)[last]);
+  const double weight = 300 * 1607.0 * std::numbers::pi * 0.25e-6 * 9.81;
+  EXPECT_NEAR(carried, weight, 0.01 * weight);
+}
+
 // The closing line tells where the wall time went, as summary.json does: the rebuilds and the
 // recording, each a part of the whole.
 TEST(Examples, ClosingLineSplitsTheWallTimeAsTheSummary) {
