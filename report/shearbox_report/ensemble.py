@@ -3,6 +3,7 @@ single run, with curves as the mean and a band of spread, and claims counted ove
 
 import os
 import re
+import warnings
 
 import numpy as np
 
@@ -35,7 +36,7 @@ def not_a_run(path):
 def band(runs, values_of):
     """Mean and spread over runs of a shear-stage quantity values_of(run), on the first run's
     displacement grid: (d, mean, low, high); low and high are None for one run. The band is
-    mean +/- one standard deviation over the runs."""
+    mean +/- one sample standard deviation over the runs (divisor N - 1, as ensemble.csv's)."""
     grid = runs[0].shear("shear_displacement_mm")
     curves = []
     for run in runs:
@@ -50,7 +51,9 @@ def band(runs, values_of):
     mean = np.nanmean(stack, axis=0)
     if len(curves) == 1:
         return grid, mean, None, None
-    spread = np.nanstd(stack, axis=0)
+    with warnings.catch_warnings():  # a point that only one seed reaches has no spread: nan, no band
+        warnings.simplefilter("ignore", RuntimeWarning)
+        spread = np.nanstd(stack, axis=0, ddof=1)
     return grid, mean, mean - spread, mean + spread
 
 

@@ -125,7 +125,7 @@ def _kpa(run, column):
     return None if values is None else values / 1e3
 
 
-def _three_ways_panel(ax, runs_or_sets, ls_of=None):
+def _three_ways_panel(ax, runs_or_sets):
     handles = []
     for column, label, colour in sweep.STRESS_WAYS:
         for k, (runs, tag) in enumerate(runs_or_sets):

@@ -197,10 +197,6 @@ class Run:
         value, _ = _lookup(self.summary, [("dt_s",)])
         return value
 
-    def label(self):
-        dt = self.dt_s()
-        return self.name if dt is None else "%s (dt = %g s)" % (self.name, dt)
-
     # --- snapshots -------------------------------------------------------------------------
     def _snapshot_file(self, kind, index):
         path = os.path.join(self.path, "snapshots", "%s_%04d.csv" % (kind, index))

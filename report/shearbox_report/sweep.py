@@ -262,10 +262,6 @@ class Level:
         self.runs = runs
         self.rows = rows
 
-    @property
-    def first(self):
-        return self.runs[0]
-
     def label(self):
         return "%g kPa" % (self.nominal_Pa / 1e3)
 

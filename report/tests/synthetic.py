@@ -371,9 +371,3 @@ def write_run(path, **overrides):
                      "seed = %d\ndt_s = %g\n[box]\nwidth_m = %g\nshear_plane_y_m = %g\n"
                      % (p["seed"], p["dt_s"], p["width_m"], p["plane_y_m"]))
     return p
-
-
-def write_ensemble(path, seeds=3, **overrides):
-    """An ensemble folder: path/seed_1 ... seed_N, each a full run with its own seed."""
-    for k in range(1, seeds + 1):
-        write_run(os.path.join(path, "seed_%d" % k), **dict(overrides, seed=k))

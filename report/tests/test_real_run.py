@@ -6,7 +6,7 @@ import json
 import os
 import unittest
 
-from shearbox_report import report
+from shearbox_report import claims, report, results
 
 from .helpers import TemporaryFolder, png_size
 
@@ -28,8 +28,9 @@ class ReportOfARealRun(unittest.TestCase):
         with open(os.path.join(self.out, "claims.json")) as handle:
             written = json.load(handle)
         self.assertEqual([c["id"] for c in written], list(range(1, 8)))
-        for c in written:
-            self.assertIsInstance(c["holds"], bool)
+        # The verdicts written are those of the claims evaluated afresh on the run itself.
+        fresh = claims.evaluate(results.Run(RUN))
+        self.assertEqual([c["holds"] for c in written], [c["holds"] for c in fresh])
 
     def test_every_figure_drawn(self):
         for name, _, _, png, error in self.figures:

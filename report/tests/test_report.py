@@ -66,8 +66,13 @@ class ReportOfARun(unittest.TestCase):
     def test_default_output_folder(self):
         out = self.folder.join("small")
         synthetic.write_run(out, snapshot_step_mm=1.0, dense_failure=False)
-        # Only the claims and the report matter here; figures may fail on so few snapshots.
-        run_report(out)
+        # Only the claims and the report matter here; figures may fail on so few snapshots (exit 1,
+        # naming them), nothing else may.
+        process = run_report(out)
+        self.assertIn(process.returncode, (0, 1), process.stderr)
+        if process.returncode == 1:
+            self.assertIn("figures not drawn:", process.stderr)
+        self.assertIn("report: ", process.stdout)
         self.assertTrue(os.path.isfile(os.path.join(out, "report", "claims.json")))
         self.assertTrue(os.path.isfile(os.path.join(out, "report", "report.html")))
 
