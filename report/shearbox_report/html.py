@@ -214,9 +214,14 @@ def write(path, runset, compare_sets, combined, figures):
         "<h2>Figures</h2>",
         "\n".join(figure_block(*f) for f in figures),
     ]
+    return write_page(path, "shearbox report: " + runset.name, body)
+
+
+def write_page(path, title, body):
+    """A self-contained HTML page (the figures are inlined) of the body's parts; returns path."""
     document = ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-                "<title>shearbox report: %s</title><style>%s</style></head><body>\n%s\n"
-                "</body></html>\n" % (esc(runset.name), CSS, "\n".join(body)))
+                "<title>%s</title><style>%s</style></head><body>\n%s\n"
+                "</body></html>\n" % (esc(title), CSS, "\n".join(body)))
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as handle:
         handle.write(document)

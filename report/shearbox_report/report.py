@@ -2,8 +2,6 @@
 
 import json
 import os
-import sys
-import traceback
 
 import numpy as np
 
@@ -74,17 +72,10 @@ def plain(value):
 
 
 def draw_figures(main, compare_sets, folder):
-    """Every figure; one that cannot be drawn (missing files) is reported, not fatal."""
-    drawn = []
-    for name, title, caption, function, all_sets in FIGURES:
-        try:
-            fig = function([main] + list(compare_sets)) if all_sets else function(main.first)
-            drawn.append((name, title, caption, style.save(fig, folder, name), None))
-        except Exception as error:  # noqa: BLE001 - one broken figure must not lose the report
-            traceback.print_exc(file=sys.stderr)
-            drawn.append((name, title, caption, None, "%s: %s" % (type(error).__name__, error)))
-            style.plt.close("all")
-    return drawn
+    """Every figure of FIGURES, of all the run sets or of the main set's first run."""
+    return style.draw_each(
+        FIGURES, lambda function, all_sets: function([main] + list(compare_sets)) if all_sets else function(main.first),
+        folder)
 
 
 def build(results_dir, compare_dirs=(), out_dir=None):

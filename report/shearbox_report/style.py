@@ -1,6 +1,8 @@
 """One look for every figure, and saving each as PNG (to read) and SVG (to print)."""
 
 import os
+import sys
+import traceback
 
 import matplotlib
 
@@ -49,6 +51,22 @@ def new_figure(width_in, height_in, rows=1, cols=1, **kwargs):
     fig, axes = plt.subplots(rows, cols, figsize=(width_in, height_in), squeeze=False,
                              layout="constrained", **kwargs)
     return fig, axes
+
+
+def draw_each(figures, draw, folder):
+    """Every figure of `figures` ((name, title, caption, function, ...) each), drawn by
+    draw(function) and saved in folder; one that cannot be drawn (missing files) is reported
+    beside the others, not fatal. Returns (name, title, caption, png or None, error or None)."""
+    drawn = []
+    for name, title, caption, function, *rest in figures:
+        try:
+            fig = draw(function, *rest)
+            drawn.append((name, title, caption, save(fig, folder, name), None))
+        except Exception as error:  # noqa: BLE001 - one broken figure must not lose the report
+            traceback.print_exc(file=sys.stderr)
+            drawn.append((name, title, caption, None, "%s: %s" % (type(error).__name__, error)))
+            plt.close("all")
+    return drawn
 
 
 def save(fig, folder, name):

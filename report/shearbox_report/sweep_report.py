@@ -4,11 +4,9 @@ sweep.html (figures embedded as base64 PNG, like report.html)."""
 import datetime
 import json
 import os
-import sys
-import traceback
 
 from . import figures_sweep, style, sweep
-from .html import CSS, esc, figure_block, number, table
+from .html import esc, figure_block, number, table, write_page
 from .report import plain
 from .results import InputError
 
@@ -34,16 +32,7 @@ FIGURES = [
 
 
 def draw_figures(sw, fits, folder):
-    drawn = []
-    for name, title, caption, function in FIGURES:
-        try:
-            fig = function(sw, fits)
-            drawn.append((name, title, caption, style.save(fig, folder, name), None))
-        except Exception as error:  # noqa: BLE001 - one broken figure must not lose the report
-            traceback.print_exc(file=sys.stderr)
-            drawn.append((name, title, caption, None, "%s: %s" % (type(error).__name__, error)))
-            style.plt.close("all")
-    return drawn
+    return style.draw_each(FIGURES, lambda function: function(sw, fits), folder)
 
 
 def _ci(pair, fmt="%.4g"):
@@ -188,13 +177,7 @@ def write_html(path, sw, doc, figures):
         "<h2>Figures</h2>",
         "\n".join(figure_block(*f) for f in figures),
     ]
-    document = ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-                "<title>shearbox series: %s</title><style>%s</style></head><body>\n%s\n"
-                "</body></html>\n" % (esc(sw.config), CSS, "\n".join(body)))
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as handle:
-        handle.write(document)
-    return path
+    return write_page(path, "shearbox series: " + sw.config, body)
 
 
 def build(sweep_dir, out_dir=None):
