@@ -10,11 +10,11 @@
 
 #include "engine/stability.hpp"
 #include "scenarios/checkpoint.hpp"
-#include "scenarios/stop_signals.hpp"
-#include "scenarios/shear_box/ensemble.hpp"
 #include "scenarios/load.hpp"
 #include "scenarios/scene_run.hpp"
+#include "scenarios/shear_box/ensemble.hpp"
 #include "scenarios/shear_box/shear_box_run.hpp"
+#include "scenarios/stop_signals.hpp"
 #include "scenarios/usage_error.hpp"
 #include "scenarios/world_setup.hpp"
 

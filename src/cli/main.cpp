@@ -11,10 +11,10 @@
 
 #include "cli/commands.hpp"
 #include "engine/guards.hpp"
-#include "scene/diagnostics.hpp"
 #include "scenarios/checkpoint.hpp"
 #include "scenarios/stop_signals.hpp"
 #include "scenarios/usage_error.hpp"
+#include "scene/diagnostics.hpp"
 
 int main(int argc, char** argv) {
   using namespace shearbox;

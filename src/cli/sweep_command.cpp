@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
-#include "scenarios/shear_box/ensemble.hpp"
 #include "scenarios/load.hpp"
+#include "scenarios/shear_box/ensemble.hpp"
 #include "scenarios/shear_box/sweep.hpp"
 #include "scenarios/usage_error.hpp"
 

@@ -5,19 +5,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/world_state.hpp"
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
 #include "output/json_file.hpp"
-#include "engine/world_state.hpp"
 #include "scenarios/checkpoint.hpp"
-#include "scenarios/stop_signals.hpp"
-#include "scene/config_text.hpp"
 #include "scenarios/energy_budget.hpp"
 #include "scenarios/output_dir.hpp"
 #include "scenarios/progress.hpp"
 #include "scenarios/run_guard.hpp"
 #include "scenarios/run_summary.hpp"
+#include "scenarios/stop_signals.hpp"
 #include "scenarios/world_setup.hpp"
+#include "scene/config_text.hpp"
 
 namespace shearbox {
 

@@ -12,8 +12,8 @@
 #include <toml++/toml.h>
 
 #include "engine/contact_law.hpp"
-#include "engine/guards.hpp"
 #include "engine/grains.hpp"
+#include "engine/guards.hpp"
 #include "engine/walls.hpp"
 #include "engine/world.hpp"
 #include "scene/config_reader.hpp"

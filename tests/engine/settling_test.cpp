@@ -13,11 +13,11 @@
 #include <vector>
 #include <omp.h>
 
-#include "paper_constants.hpp"
-#include "touching_lattice.hpp"
 #include "engine/pair_kernels.hpp"
-#include "vector_isas.hpp"
+#include "paper_constants.hpp"
 #include "scene/generators.hpp"
+#include "touching_lattice.hpp"
+#include "vector_isas.hpp"
 
 namespace shearbox::test {
 namespace {
