@@ -71,19 +71,16 @@ class Geometry:
 
     def __init__(self, summary, grain_radii=None):
         self.source = {}
-        self.diameter_m = self._get(summary, "diameter_m", [
-            ("diameter_m",), ("grain", "diameter_m"), ("grains_info", "diameter_m"),
-            ("box", "diameter_m")])
+        self.diameter_m = self._get(summary, "diameter_m", [("diameter_m",)])
         if self.source["diameter_m"] == "default" and grain_radii is not None and len(grain_radii):
             # No key: the grains themselves say how big they are.
             self.diameter_m = 2.0 * float(np.median(grain_radii))
             self.source["diameter_m"] = "snapshot radius_m (median)"
         self.shear_plane_y_m = self._get(summary, "shear_plane_y_m", [
             ("box", "shear_plane_y_m"), ("shear_plane_y_m",)])
-        self.width_m = self._get(summary, "width_m", [("box", "width_m"), ("box_width_m",)])
-        self.height_m = self._get(summary, "height_m", [("box", "height_m"), ("box_height_m",)])
-        self.left_x_m = self._get(summary, "left_x_m", [
-            ("box", "left_x_m"), ("box", "x_left_m"), ("box", "x0_m")])
+        self.width_m = self._get(summary, "width_m", [("box", "width_m")])
+        self.height_m = self._get(summary, "height_m", [("box", "height_m")])
+        self.left_x_m = self._get(summary, "left_x_m", [("box", "left_x_m")])
         self.lip_length_m = self._get(summary, "lip_length_m", [("box", "lip_length_m")])
         box = summary.get("box") if isinstance(summary.get("box"), dict) else {}
         # +1: the lower box moves +x (the paper's), -1: -x, the lips mirrored.

@@ -88,7 +88,7 @@ def drop_after(d, u, i, window_mm):
     return float(u[i] - u[j]), j
 
 
-def largest_drop(d, u, window_mm=0.2):
+def largest_drop(d, u, window_mm):
     """The largest fall of u within window_mm of displacement, taken at the row it falls from
     (the peak that precedes it): (peak row, drop, trough row)."""
     best = (0, -np.inf, 0)
