@@ -17,7 +17,7 @@ import os
 import numpy as np
 from scipy import stats as scipy_stats
 
-from . import ensemble, results
+from . import ensemble, results, stats
 
 STRESS_MEASURE = "shear_stress_plane_Pa"   # the stress the peak and residual are taken of
 PEAK_BIN_MM = 0.1                          # the peak is the largest mean over each 0.1 mm
@@ -217,11 +217,10 @@ def coulomb_fit(sigma, tau, confidence=CONFIDENCE):
     n = len(x)
     if n < 2 or np.ptp(x) == 0:
         return None
+    c, slope, residuals = stats.linear_fit(x, y)
+    c, slope = float(c), float(slope)
     xm, ym = x.mean(), y.mean()
     sxx = float(np.sum((x - xm) ** 2))
-    slope = float(np.sum((x - xm) * (y - ym)) / sxx)
-    c = float(ym - slope * xm)
-    residuals = y - (c + slope * x)
     rss = float(np.sum(residuals ** 2))
     tss = float(np.sum((y - ym) ** 2))
     dof = n - 2
