@@ -20,7 +20,7 @@ DROP_WINDOW_MM = 0.2           # claim 4: the failure's drop is found within thi
                                # summary.json gives the run's own (failure_window_mm)
 DROP_FRACTION = 0.10           # claim 4
 PEAK_TOLERANCE_MM = 0.01       # claim 4: the peak at f is the highest row within this of f
-EDGE_MM = 1e-9                 # window edges: displacements like 2.37 - 0.87 are not exact
+EDGE_MM = stats.EDGE_MM        # window edges: displacements like 2.37 - 0.87 are not exact
 INTERLOCK_WINDOW_MM = 0.87     # claim 5: the paper's 1.5 to 2.37 mm
 SIGNIFICANCE = 2.0             # claim 5: standard errors
 R_RAW = 0.7                    # claim 6

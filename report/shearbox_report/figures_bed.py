@@ -75,8 +75,8 @@ def failure_snapshots(run):
     d = run.shear("shear_displacement_mm")
     trough = claims.drop_at(d, run.shear("contact_force_sum_upper_N_per_m"), f,
                             run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
-    before = snapshots.nearest(run, f, before_mm=f + 1e-9)
-    after = snapshots.nearest(run, trough, after_mm=f + 1e-9)
+    before = snapshots.nearest(run, f, before_mm=f + claims.EDGE_MM)
+    after = snapshots.nearest(run, trough, after_mm=f + claims.EDGE_MM)
     return f, before, after
 
 
@@ -129,7 +129,7 @@ def burst_snapshot(run):
                             run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
     d = run.snapshots["shear_displacement_mm"]
     best, best_p95 = None, -1.0
-    for k in np.flatnonzero((d > f + 1e-9) & (d <= trough + 1e-9)):
+    for k in np.flatnonzero((d > f + claims.EDGE_MM) & (d <= trough + claims.EDGE_MM)):
         index = int(run.snapshots["index"][k])
         grains = run.grains(index)
         if grains is None:

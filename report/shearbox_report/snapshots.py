@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from . import stats
+
 
 def _shear_rows(run):
     """Rows of the index taken during or at the start of shear: all but the `initial` one."""
@@ -31,7 +33,7 @@ def nearest(run, displacement_mm, after_mm=None, before_mm=None):
         return None
     candidates = np.flatnonzero(mask)
     distance = np.abs(d[candidates] - displacement_mm)
-    best = candidates[distance <= distance.min() + 1e-9]
+    best = candidates[distance <= distance.min() + stats.EDGE_MM]
     latest = best[np.argmax(run.snapshots["time_s"][best])]
     return int(run.snapshots["index"][latest])
 

@@ -3,6 +3,10 @@ runs of a condition, and the largest drop within a displacement window."""
 
 import numpy as np
 
+# Displacements built by summing rows' steps (2.37 - 0.87, 0.1 x 7) miss the edge they should land
+# on by round-off: window edges and equal distances are compared with this much room, in mm.
+EDGE_MM = 1e-9
+
 
 def linear_fit(x, y):
     """Least-squares y = a + b x: (a, b, residuals). Needs two distinct x."""
@@ -81,7 +85,7 @@ def runs(condition):
 def drop_after(d, u, i, window_mm):
     """Drop of u from row i to its lowest value within the next window_mm of displacement:
     (drop, row of the lowest value); (0, i) if no row follows."""
-    end = np.searchsorted(d, d[i] + window_mm + 1e-9, side="right")
+    end = np.searchsorted(d, d[i] + window_mm + EDGE_MM, side="right")
     if end <= i + 1:
         return 0.0, i
     j = i + 1 + int(np.argmin(u[i + 1:end]))

@@ -67,13 +67,19 @@ def _last_quarter(d):
         return np.zeros(0, dtype=bool), float("nan"), float("nan")
     start, end = min(float(d[0]), 0.0), float(d[-1])
     lo = start + (1.0 - RESIDUAL_FRACTION) * (end - start)
-    return d >= lo - 1e-9, lo, end
+    return d >= lo - stats.EDGE_MM, lo, end
+
+
+def _bins(d):
+    """The 0.1 mm bin of each displacement d (mm): (0, 0.1] is bin 1, (0.1, 0.2] bin 2, ...; a d
+    a round-off above an edge stays in the bin below it."""
+    return np.ceil(np.asarray(d, dtype=float) / PEAK_BIN_MM - 1e-9).astype(int)
 
 
 def _binned_peak(d, tau, lid_mm):
     """The largest mean of tau over the 0.1 mm bins of shear, (0, 0.1], (0.1, 0.2], ..., with
     the mean horizontal and vertical displacements of that bin's rows."""
-    bins = np.ceil(d / PEAK_BIN_MM - 1e-9).astype(int)
+    bins = _bins(d)
     best = None
     for b in np.unique(bins):
         rows = bins == b
@@ -90,8 +96,7 @@ def sigma_at_peak(run, peak_mm):
     if peak_mm is None or not run.has("normal_stress_plane_Pa"):
         return None
     d = run.shear("shear_displacement_mm")
-    bins = np.ceil(d / PEAK_BIN_MM - 1e-9).astype(int)
-    rows = bins == int(np.ceil(peak_mm / PEAK_BIN_MM - 1e-9))
+    rows = _bins(d) == int(_bins([peak_mm])[0])
     if not rows.any():
         return None
     return float(np.mean(run.shear("normal_stress_plane_Pa")[rows]))
