@@ -1,6 +1,8 @@
 """The choices behind Figs 4 and 6: the moment of the failure drawn, and the contacts that
 opened and formed across it."""
 
+import csv
+import os
 import unittest
 
 import numpy as np
@@ -22,24 +24,36 @@ class FailureFigures(unittest.TestCase):
     def tearDownClass(cls):
         cls.folder.remove()
 
-    def drop(self):
-        f = claims.failure_mm(self.bed)
-        trough = claims.drop_at(self.bed.shear("shear_displacement_mm"),
-                                self.bed.shear("contact_force_sum_upper_N_per_m"), f)["trough_mm"]
+    def drop(self, run):
+        """f and the bottom of its drop, as the figures find them (the run's own window)."""
+        f = claims.failure_mm(run)
+        trough = claims.drop_at(run.shear("shear_displacement_mm"), run.shear("contact_force_sum_upper_N_per_m"),
+                                f, run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
         return f, trough
 
     def test_fig4_draws_the_fastest_snapshot_of_the_drop(self):
-        f, trough = self.drop()
-        d = self.bed.snapshots["shear_displacement_mm"]
-        in_drop = [int(self.bed.snapshots["index"][k])
-                   for k in np.flatnonzero((d > f + 1e-9) & (d <= trough + 1e-9))]
+        path = self.folder.join("burst")
+        synthetic.write_run(path)
+        run = results.Run(path)
+        f, trough = self.drop(run)
+        d = run.snapshots["shear_displacement_mm"]
+        in_drop = [int(run.snapshots["index"][k])
+                   for k in np.flatnonzero((d > f + claims.EDGE_MM) & (d <= trough + claims.EDGE_MM))]
         self.assertGreater(len(in_drop), 2)
-        # Make one snapshot of the drop, not the first, the fastest by far in the upper box.
+        # Make one snapshot of the drop, not the first, the fastest by far in the upper box: its
+        # file rewritten with 5 cm/s more, read by a run that has seen none of it.
         chosen = in_drop[len(in_drop) // 2]
-        grains = self.bed.grains(chosen)
-        grains["vx_m_per_s"] = grains["vx_m_per_s"] + 0.05
-        self.assertEqual(figures_bed.burst_snapshot(self.bed), chosen)
-        self.assertNotEqual(chosen, snapshots.nearest(self.bed, f))
+        grains_file = os.path.join(path, "snapshots", "grains_%04d.csv" % chosen)
+        with open(grains_file) as handle:
+            rows = list(csv.reader(handle))
+        column = rows[0].index("vx_m_per_s")
+        for row in rows[1:]:
+            row[column] = repr(float(row[column]) + 0.05)
+        with open(grains_file, "w", newline="") as handle:
+            csv.writer(handle).writerows(rows)
+        fresh = results.Run(path)
+        self.assertEqual(figures_bed.burst_snapshot(fresh), chosen)
+        self.assertNotEqual(chosen, snapshots.nearest(fresh, f))
 
     def test_fig4_centres_on_the_fastest_twentieth_of_the_upper_box(self):
         index = snapshots.nearest(self.bed, 1.0)
