@@ -140,6 +140,24 @@ def _get(mapping, *keys):
     return float(node)
 
 
+# A row's shear results: its key, and the path to it in summary.json's shear_results (and in
+# results_from_series(), which has the same shape).
+SHEAR_RESULT_KEYS = (
+    ("normal_stress_plane_Pa", ("normal_stress_plane_Pa",)),
+    ("peak_shear_stress_Pa", ("peak", "shear_stress_Pa")),
+    ("peak_shear_displacement_mm", ("peak", "shear_displacement_mm")),
+    ("peak_lid_displacement_mm", ("peak", "lid_displacement_mm")),
+    ("residual_shear_stress_Pa", ("residual", "shear_stress_Pa")),
+    ("residual_from_mm", ("residual", "from_mm")),
+    ("residual_to_mm", ("residual", "to_mm")),
+    ("residual_shear_stress_wall_Pa", ("residual", "shear_stress_wall_Pa")),
+    ("residual_shear_stress_upper_box_Pa", ("residual", "shear_stress_upper_box_Pa")),
+    ("residual_stress_xy_Pa", ("residual", "stress_xy_Pa")),
+    ("residual_lid_stress_Pa", ("residual", "lid_stress_Pa")),
+    ("inertial_number_max", ("inertial_number_max",)),
+)
+
+
 def run_row(run, nominal_Pa=None, seed=None, folder=None):
     """One row of the table: summary.json's shear_results where it has them, the time series
     otherwise (`source` says which; `from_series` holds the recomputation either way)."""
@@ -155,35 +173,17 @@ def run_row(run, nominal_Pa=None, seed=None, folder=None):
         else _get(lid, "target_stress_Pa"),
         "lid_target_stress_Pa": _get(lid, "target_stress_Pa"),
         "lid_mode": lid.get("mode"),
-        "normal_stress_plane_Pa": _get(use, "normal_stress_plane_Pa"),
-        "peak_shear_stress_Pa": _get(use, "peak", "shear_stress_Pa"),
-        "peak_shear_displacement_mm": _get(use, "peak", "shear_displacement_mm"),
-        "peak_lid_displacement_mm": _get(use, "peak", "lid_displacement_mm"),
-        "residual_shear_stress_Pa": _get(use, "residual", "shear_stress_Pa"),
-        "residual_from_mm": _get(use, "residual", "from_mm"),
-        "residual_to_mm": _get(use, "residual", "to_mm"),
-        "residual_shear_stress_wall_Pa": _get(use, "residual", "shear_stress_wall_Pa"),
-        "residual_shear_stress_upper_box_Pa": _get(use, "residual", "shear_stress_upper_box_Pa"),
-        "residual_stress_xy_Pa": _get(use, "residual", "stress_xy_Pa"),
-        "residual_lid_stress_Pa": _get(use, "residual", "lid_stress_Pa"),
         "stress_measure": measure,
         "stiffness_number": _get(lid, "stiffness_number"),
         "shear_speed_m_per_s": _get(lid, "shear_speed_m_per_s"),
-        "inertial_number_max": _get(use, "inertial_number_max"),
         "dt_s": _get(lid, "dt_s") if _get(lid, "dt_s") is not None else run.dt_s(),
         "source": "summary.json shear_results" if given else "timeseries.csv",
     }
-    # A value the summary lacks is taken from the time series rather than left empty.
-    for key, path in (("normal_stress_plane_Pa", ("normal_stress_plane_Pa",)),
-                      ("inertial_number_max", ("inertial_number_max",)),
-                      ("peak_lid_displacement_mm", ("peak", "lid_displacement_mm")),
-                      ("residual_shear_stress_wall_Pa", ("residual", "shear_stress_wall_Pa")),
-                      ("residual_shear_stress_upper_box_Pa",
-                       ("residual", "shear_stress_upper_box_Pa")),
-                      ("residual_stress_xy_Pa", ("residual", "stress_xy_Pa")),
-                      ("residual_lid_stress_Pa", ("residual", "lid_stress_Pa"))):
-        if row[key] is None:
-            row[key] = _get(series, *path)
+    # The shear results, from the summary's where it has them; a value it lacks is taken from the
+    # time series rather than left empty.
+    for key, path in SHEAR_RESULT_KEYS:
+        value = _get(use, *path)
+        row[key] = value if value is not None else _get(series, *path)
     row["normal_stress_plane_at_peak_Pa"] = sigma_at_peak(run, row["peak_shear_displacement_mm"])
     sigma = row["normal_stress_plane_Pa"]
     for kind in ("peak", "residual"):
