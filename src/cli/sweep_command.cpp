@@ -37,7 +37,7 @@ int command_sweep(const CommandOptions& o, int argc, char** argv) {
                                  o.self_weight.string()));
   plan.self_weight = o.self_weight;
   RunOptions run;
-  run.out = o.out.empty() ? std::filesystem::path("results") / (o.config.stem().string() + "-sweep") : o.out;
+  run.out = o.out.empty() ? std::filesystem::path("results") / (configuration_name(o.config, o.overrides) + "-sweep") : o.out;
   run.force = o.force;
   run.quiet = o.quiet;
   run.parallel_runs = o.threads;

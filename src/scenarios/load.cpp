@@ -76,6 +76,12 @@ ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vecto
   return out;
 }
 
+std::string configuration_name(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const toml::table table = open_config(file, overrides);
+  if (const auto name = table["simulation"]["name"].value<std::string>()) return *name;
+  return file.stem().string();
+}
+
 bool is_shear_box_config(const std::filesystem::path& file) {
   const toml::table table = parse_config_file(file);
   return table.contains("shear_box");

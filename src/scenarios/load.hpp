@@ -17,6 +17,10 @@ Scene load_scene(const std::filesystem::path& file, const std::vector<std::strin
 // its spec, the scene it builds and any warnings.
 ShearBoxScene load_shear_box(const std::filesystem::path& file, const std::vector<std::string>& overrides);
 
+// The configuration's name, simulation.name or else the file's name without .toml, with the
+// overrides applied: its results' default folder, results/<name>/ (a series: <name>-sweep/).
+std::string configuration_name(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
 // True when the file describes the shear-box scenario (it has a [shear_box] table).
 bool is_shear_box_config(const std::filesystem::path& file);
 

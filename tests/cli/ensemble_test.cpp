@@ -60,5 +60,34 @@ TEST(Ensemble, ItsTablesAreTheSeedsMeansAndDeviations) {
   }
 }
 
+// A series' default folders follow the configuration's name, simulation.name, as a single run's
+// do, not the file's: a copy of normal-load.toml saved as copy.toml still writes results/normal-load*.
+TEST(Series, DefaultFoldersFollowTheConfigurationsName) {
+  ScratchDir dir;
+  fs::copy_file(std::string(SHEARBOX_SOURCE_DIR) + "/configs/normal-load.toml", dir / "copy.toml");
+  const std::vector<std::string> reduced = {"--quiet", "--set", "shear_box.grain_count=200", "--set",
+                                            "shear_box.width=0.02", "--set", "shear_box.height=0.04", "--set",
+                                            "shear_box.shear_plane=0.008", "--set", "shear_box.consolidation=0.05",
+                                            "--set", "shear_box.lid.loading_time=0.02", "--set",
+                                            "shear_box.shear_distance=4e-5"};
+  std::vector<std::string> sweep = {"sweep", "copy.toml", "--normal-stress", "1"};
+  sweep.insert(sweep.end(), reduced.begin(), reduced.end());
+  const ProgramResult s = run_program(sweep, dir.path());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_TRUE(fs::exists(dir / "results/normal-load-sweep/sweep.json")) << s.output;
+  EXPECT_FALSE(fs::exists(dir / "results/copy-sweep"));
+  const auto doc = nlohmann::json::parse(read_text(dir / "results/normal-load-sweep/sweep.json"));
+  EXPECT_EQ(doc["config"], "normal-load");
+  std::vector<std::string> seeds = {"run", "copy.toml", "--seeds", "1"};
+  seeds.insert(seeds.end(), reduced.begin(), reduced.end());
+  const ProgramResult e = run_program(seeds, dir.path());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_TRUE(fs::exists(dir / "results/normal-load/ensemble.json")) << e.output;
+  // And --set simulation.name renames both.
+  sweep.insert(sweep.end(), {"--set", "simulation.name=\"other\""});
+  ASSERT_EQ(run_program(sweep, dir.path()).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "results/other-sweep/sweep.json"));
+}
+
 }  // namespace
 }  // namespace shearbox::test

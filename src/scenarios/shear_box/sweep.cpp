@@ -92,7 +92,7 @@ void run_sweep(const SweepPlan& plan, const RunOptions& options, int rank, int r
   nlohmann::json runs = nlohmann::json::array();
   for (const SweepItem& item : items)
     runs.push_back({{"normal_stress_kPa", item.normal_stress_kpa}, {"seed", item.seed}, {"dir", item.dir.string()}});
-  nlohmann::json sweep{{"config", plan.config.stem().string()},
+  nlohmann::json sweep{{"config", boxes.front().scene.name},
                        {"normal_stress_kPa", plan.normal_stress_kpa},
                        {"seeds", plan.seeds},
                        {"runs", runs}};
