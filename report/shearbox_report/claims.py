@@ -253,6 +253,13 @@ def failure_mm(run):
     return f
 
 
+def failure_trough_mm(run):
+    """Where the drop at f ends: its lowest row within the run's window after f (the bed figures
+    draw the failure between f and it)."""
+    return drop_at(run.shear("shear_displacement_mm"), run.shear("contact_force_sum_upper_N_per_m"),
+                   failure_mm(run), run.failure_window_mm(DROP_WINDOW_MM))["trough_mm"]
+
+
 def claim4(run):
     d = run.shear("shear_displacement_mm")
     upper = run.shear("contact_force_sum_upper_N_per_m")

@@ -99,9 +99,13 @@ class RunSet:
     def failures_mm(self):
         return [claims.failure_mm(run) for run in self.runs]
 
+    def failures_found_mm(self):
+        """f of each run that found one."""
+        return np.array([f for f in self.failures_mm() if f is not None and np.isfinite(f)], dtype=float)
+
     def mean_failure_mm(self):
         """f of the set: its one run's, or over an ensemble the mean of its seeds' (nan if none)."""
-        fs = np.array([f for f in self.failures_mm() if f is not None and np.isfinite(f)], dtype=float)
+        fs = self.failures_found_mm()
         return float(fs.mean()) if len(fs) else float("nan")
 
     def claims(self):

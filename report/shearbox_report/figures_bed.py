@@ -72,9 +72,7 @@ def failure_snapshots(run):
     """Snapshots just before and just after the critical failure: the last one at or before f,
     and the one nearest the bottom of the drop (where the failure has happened)."""
     f = claims.failure_mm(run)
-    d = run.shear("shear_displacement_mm")
-    trough = claims.drop_at(d, run.shear("contact_force_sum_upper_N_per_m"), f,
-                            run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
+    trough = claims.failure_trough_mm(run)
     before = snapshots.nearest(run, f, before_mm=f + claims.EDGE_MM)
     after = snapshots.nearest(run, trough, after_mm=f + claims.EDGE_MM)
     return f, before, after
@@ -125,8 +123,7 @@ def burst_snapshot(run):
     drop, when the bed is still quiet (the dense snapshots are 0.01 mm apart, the burst lasts a
     few of them). Falls back to the snapshot nearest f when none lies in the drop."""
     f = claims.failure_mm(run)
-    trough = claims.drop_at(run.shear("shear_displacement_mm"), run.shear("contact_force_sum_upper_N_per_m"), f,
-                            run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
+    trough = claims.failure_trough_mm(run)
     d = run.snapshots["shear_displacement_mm"]
     best, best_p95 = None, -1.0
     for k in np.flatnonzero((d > f + claims.EDGE_MM) & (d <= trough + claims.EDGE_MM)):

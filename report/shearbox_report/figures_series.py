@@ -21,7 +21,7 @@ def plot_band(ax, band, colour, ls, label):
 
 def mark_failure(ax, runset, ls):
     """f as a vertical line; over an ensemble the mean f, with the seeds' range shaded."""
-    fs = np.array([f for f in runset.failures_mm() if f is not None and np.isfinite(f)])
+    fs = runset.failures_found_mm()
     if not len(fs):
         return
     ax.axvline(runset.mean_failure_mm(), color="#888888", ls=ls, lw=0.9)

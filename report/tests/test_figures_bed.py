@@ -24,18 +24,11 @@ class FailureFigures(unittest.TestCase):
     def tearDownClass(cls):
         cls.folder.remove()
 
-    def drop(self, run):
-        """f and the bottom of its drop, as the figures find them (the run's own window)."""
-        f = claims.failure_mm(run)
-        trough = claims.drop_at(run.shear("shear_displacement_mm"), run.shear("contact_force_sum_upper_N_per_m"),
-                                f, run.failure_window_mm(claims.DROP_WINDOW_MM))["trough_mm"]
-        return f, trough
-
     def test_fig4_draws_the_fastest_snapshot_of_the_drop(self):
         path = self.folder.join("burst")
         synthetic.write_run(path)
         run = results.Run(path)
-        f, trough = self.drop(run)
+        f, trough = claims.failure_mm(run), claims.failure_trough_mm(run)
         d = run.snapshots["shear_displacement_mm"]
         in_drop = [int(run.snapshots["index"][k])
                    for k in np.flatnonzero((d > f + claims.EDGE_MM) & (d <= trough + claims.EDGE_MM))]
