@@ -42,6 +42,17 @@ inline ProgramResult run_program(const std::vector<std::string>& args, const std
   return r;
 }
 
+// Runs configs/normal-load.toml, made small and quick (300 grains in a 20 mm box, 0.3 mm of shear
+// at `shear_speed`), into cwd/out: every stage of a lid run, in under a second.
+inline ProgramResult run_small_lid_box(const std::filesystem::path& cwd, const std::string& shear_speed = "1.5e-3") {
+  return run_program({"run", std::string(SHEARBOX_SOURCE_DIR) + "/configs/normal-load.toml", "--out", "out", "--quiet",
+                      "--set", "shear_box.grain_count=300", "--set", "shear_box.width=0.02", "--set",
+                      "shear_box.height=0.04", "--set", "shear_box.shear_plane=0.008", "--set",
+                      "shear_box.consolidation=0.1", "--set", "shear_box.lid.loading_time=0.05", "--set",
+                      "shear_box.shear_distance=3e-4", "--set", "shear_box.shear_speed=" + shear_speed},
+                     cwd);
+}
+
 // 1-based number of the first line of `text` that holds `needle` (0 if none).
 inline int line_holding(const std::string& text, const std::string& needle) {
   std::istringstream in(text);

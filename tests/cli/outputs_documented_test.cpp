@@ -41,22 +41,25 @@ void collect_keys(const nlohmann::json& j, std::set<std::string>& keys) {
   }
 }
 
+// The names docs/outputs.md gives.
+std::set<std::string> documented_names() {
+  return quoted_names(read_text(std::string(SHEARBOX_SOURCE_DIR) + "/docs/outputs.md"));
+}
+
+// Every key of the summary.json in `out` is documented; returns how many keys it has.
+std::size_t expect_summary_documented(const std::filesystem::path& out, const std::set<std::string>& documented) {
+  std::set<std::string> keys;
+  collect_keys(nlohmann::json::parse(read_text(out / "summary.json")), keys);
+  for (const std::string& key : keys) EXPECT_TRUE(documented.count(key)) << "summary.json key '" << key << "'";
+  return keys.size();
+}
+
 TEST(OutputsDocumented, EverySummaryKeyAndTimeSeriesColumnOfALidRun) {
   ScratchDir dir;
-  const std::string config = std::string(SHEARBOX_SOURCE_DIR) + "/configs/normal-load.toml";
-  const ProgramResult r =
-      run_program({"run", config, "--out", "out", "--quiet", "--set", "shear_box.grain_count=300", "--set",
-                   "shear_box.width=0.02", "--set", "shear_box.height=0.04", "--set", "shear_box.shear_plane=0.008",
-                   "--set", "shear_box.consolidation=0.1", "--set", "shear_box.lid.loading_time=0.05", "--set",
-                   "shear_box.shear_distance=3e-4"},
-                  dir.path());
+  const ProgramResult r = run_small_lid_box(dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::set<std::string> documented = quoted_names(read_text(std::string(SHEARBOX_SOURCE_DIR) + "/docs/outputs.md"));
-
-  std::set<std::string> keys;
-  collect_keys(nlohmann::json::parse(read_text(dir / "out" / "summary.json")), keys);
-  EXPECT_GT(keys.size(), 40u);
-  for (const std::string& key : keys) EXPECT_TRUE(documented.count(key)) << "summary.json key '" << key << "'";
+  const std::set<std::string> documented = documented_names();
+  EXPECT_GT(expect_summary_documented(dir / "out", documented), 40u);
 
   std::istringstream series(read_text(dir / "out" / "timeseries.csv"));
   std::string header;
@@ -83,11 +86,7 @@ TEST(OutputsDocumented, EverySummaryKeyOfAGeneralScene) {
   const ProgramResult r = run_program(
       {"run", std::string(SHEARBOX_SOURCE_DIR) + "/examples/settling-bed.toml", "--out", "out", "--quiet"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::set<std::string> documented = quoted_names(read_text(std::string(SHEARBOX_SOURCE_DIR) + "/docs/outputs.md"));
-  std::set<std::string> keys;
-  collect_keys(nlohmann::json::parse(read_text(dir / "out" / "summary.json")), keys);
-  EXPECT_GT(keys.size(), 20u);
-  for (const std::string& key : keys) EXPECT_TRUE(documented.count(key)) << "summary.json key '" << key << "'";
+  EXPECT_GT(expect_summary_documented(dir / "out", documented_names()), 20u);
 }
 
 }  // namespace

@@ -13,12 +13,7 @@ namespace {
 TEST(TimeSeriesColumns, RelationsBetweenTheColumnsOfALidRun) {
   ScratchDir dir;
   const double width = 0.02, speed = 1e-3;  // m, m/s
-  const ProgramResult r = run_program(
-      {"run", std::string(SHEARBOX_SOURCE_DIR) + "/configs/normal-load.toml", "--out", "out", "--quiet", "--set",
-       "shear_box.grain_count=300", "--set", "shear_box.width=0.02", "--set", "shear_box.height=0.04", "--set",
-       "shear_box.shear_plane=0.008", "--set", "shear_box.consolidation=0.1", "--set", "shear_box.lid.loading_time=0.05",
-       "--set", "shear_box.shear_distance=3e-4", "--set", "shear_box.shear_speed=1e-3"},
-      dir.path());
+  const ProgramResult r = run_small_lid_box(dir.path(), "1e-3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const CsvTable t((dir / "out" / "timeseries.csv").string());
   ASSERT_GT(t.rows, 30u);
