@@ -21,18 +21,20 @@
 
 namespace shearbox {
 
-void write_resolved_config(const Scene& scene, const std::filesystem::path& dir) {
-  std::ostringstream text;
-  text << "# The configuration as run (" << scene.source.string() << "), every default filled in.\n" << config_text(scene.resolved);
-  write_file_atomically(dir / "config.toml", text.str());
+StabilityReport begin_run(const Scene& scene, const RunOptions& options, bool resuming) {
+  const StabilityReport stability = check_time_step(scene);
+  if (!resuming) {
+    prepare_output_dir(options.out, options.force);
+    std::ostringstream text;
+    text << "# The configuration as run (" << scene.source.string() << "), every default filled in.\n"
+         << config_text(scene.resolved);
+    write_file_atomically(options.out / "config.toml", text.str());
+  }
+  return stability;
 }
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* resume) {
-  const StabilityReport stability = check_time_step(scene);
-  if (!resume) {
-    prepare_output_dir(options.out, options.force);
-    write_resolved_config(scene, options.out);
-  }
+  const StabilityReport stability = begin_run(scene, options, resume != nullptr);
   World world = make_world(scene);
   RunGuard guard(scene, options.out);  // stops the run with exit code 3: run_guard.hpp
   EnergyBudget budget(world);

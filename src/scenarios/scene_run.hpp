@@ -4,6 +4,7 @@
 // budget) and summary.json.
 #include <filesystem>
 
+#include "engine/stability.hpp"
 #include "scene/scene.hpp"
 
 namespace shearbox {
@@ -31,7 +32,9 @@ class ByteReader;
 // saved in options.out instead of starting one.
 RunResult run_scene(const Scene& scene, const RunOptions& options, ByteReader* resume = nullptr);
 
-// The resolved configuration, as run, beside the results.
-void write_resolved_config(const Scene& scene, const std::filesystem::path& dir);
+// What every run does before its world is built: the step checked against the stability limit
+// (refused, or warned with stability_limit = "warn"), and, unless it resumes, the output folder
+// made ready and the configuration as run written into it (config.toml).
+StabilityReport begin_run(const Scene& scene, const RunOptions& options, bool resuming);
 
 }  // namespace shearbox

@@ -81,11 +81,7 @@ nlohmann::json critical_failure_summary(const FailureTracker& failure,
 RunResult run_shear_box(const ShearBoxScene& box, const RunOptions& options, ByteReader* resume) {
   const Scene& scene = box.scene;
   const ShearBoxSpec& spec = box.spec;
-  const StabilityReport stability = check_time_step(scene);
-  if (!resume) {
-    prepare_output_dir(options.out, options.force);
-    write_resolved_config(scene, options.out);
-  }
+  const StabilityReport stability = begin_run(scene, options, resume != nullptr);
   World world = make_world(scene);
   RunGuard guard(scene, options.out);  // stops the run with exit code 3: run_guard.hpp
   World initial = world;
